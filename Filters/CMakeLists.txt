@@ -1,0 +1,13 @@
+# Lens maths (pure classes, no pipeline code) and the pipeline filter.
+set(classes
+  vtkFisheyeSliceFilter)
+
+set(nowrap_classes
+  vtkFisheyeLensLandmarks
+  vtkFisheyeSliceFrame
+  vtkFisheyeSliceResampler
+  vtkFisheyeThinPlateSplineMapping)
+
+vtk_module_add_module(FisheyeLens::Filters
+  CLASSES ${classes}
+  NOWRAP_CLASSES ${nowrap_classes})

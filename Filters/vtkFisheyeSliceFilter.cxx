@@ -1,0 +1,507 @@
+#include "vtkFisheyeSliceFilter.h"
+
+#include "vtkAbstractArray.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkDataSetAttributes.h"
+#include "vtkFieldData.h"
+#include "vtkFisheyeLensLandmarks.h"
+#include "vtkFisheyeSliceFrame.h"
+#include "vtkFisheyeSliceResampler.h"
+#include "vtkFisheyeThinPlateSplineMapping.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkMatrix3x3.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkSMPTools.h"
+#include "vtkSmartPointer.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+vtkStandardNewMacro(vtkFisheyeSliceFilter);
+
+namespace
+{
+// Thesis defaults: R = 80 px, Ri = 70 px; the default radius never exceeds 0.4 of the slice's
+// shorter side, so the lens fits on small data too.
+constexpr double DefaultRadiusPixels = 80.0;
+constexpr double DefaultInnerRadiusRatio = 70.0 / 80.0;
+constexpr double DefaultRadiusShortSideFraction = 0.4;
+
+const char* InterpolationName(int interpolation)
+{
+  switch (interpolation)
+  {
+    case vtkFisheyeSliceFilter::INTERPOLATION_NEAREST:
+      return "Nearest";
+    case vtkFisheyeSliceFilter::INTERPOLATION_CUBIC:
+      return "Cubic";
+    default:
+      return "Linear";
+  }
+}
+
+bool IsEmptyExtent(const int e[6])
+{
+  return e[1] < e[0] || e[3] < e[2] || e[5] < e[4];
+}
+
+double DefaultRadius(const vtkFisheyeSliceFrame& frame)
+{
+  return std::min(
+    DefaultRadiusPixels * frame.GetPixelSize(), DefaultRadiusShortSideFraction * frame.GetShortSide());
+}
+
+// Distance from (u, v) to the rectangle b = (umin, umax, vmin, vmax); 0 inside.
+double DistanceToRectangle(double u, double v, const double b[4])
+{
+  const double du = std::max({ b[0] - u, 0.0, u - b[1] });
+  const double dv = std::max({ b[2] - v, 0.0, v - b[3] });
+  return std::sqrt(du * du + dv * dv);
+}
+
+// Tuple strides of a structured extent's axes: x fastest.
+void AxisStrides(const int e[6], vtkIdType strides[3])
+{
+  strides[0] = 1;
+  strides[1] = static_cast<vtkIdType>(e[1] - e[0] + 1);
+  strides[2] = strides[1] * (e[3] - e[2] + 1);
+}
+
+// The slice of an image with extent e at normal index n, in the resampler's terms.
+vtkFisheyeSliceResampler::Slice MakeSlice(const int e[6], const vtkFisheyeSliceFrame& frame, int n)
+{
+  vtkIdType strides[3];
+  AxisStrides(e, strides);
+  vtkFisheyeSliceResampler::Slice s;
+  s.StrideU = strides[frame.GetUAxis()];
+  s.StrideV = strides[frame.GetVAxis()];
+  const int na = frame.GetNormalAxis();
+  s.Offset = static_cast<vtkIdType>(n - e[2 * na]) * strides[na];
+  s.NumberOfU = e[2 * frame.GetUAxis() + 1] - e[2 * frame.GetUAxis()] + 1;
+  s.NumberOfV = e[2 * frame.GetVAxis() + 1] - e[2 * frame.GetVAxis()] + 1;
+  return s;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+vtkFisheyeSliceFilter::vtkFisheyeSliceFilter() = default;
+
+//------------------------------------------------------------------------------
+vtkFisheyeSliceFilter::~vtkFisheyeSliceFilter() = default;
+
+//------------------------------------------------------------------------------
+void vtkFisheyeSliceFilter::SetSliceIndex(int index)
+{
+  if (!this->SliceIndexSet || this->SliceIndex != index)
+  {
+    this->SliceIndex = index;
+    this->SliceIndexSet = true;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkFisheyeSliceFilter::SetCenter(double x, double y, double z)
+{
+  // NaN equals NaN here, so that setting the same invalid value does not keep re-executing.
+  const auto same = [](double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); };
+  const bool unchanged = this->CenterSet && same(this->Center[0], x) &&
+    same(this->Center[1], y) && same(this->Center[2], z);
+  if (!unchanged)
+  {
+    this->Center[0] = x;
+    this->Center[1] = y;
+    this->Center[2] = z;
+    this->CenterSet = true;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkFisheyeSliceFilter::SetRadius(double radius)
+{
+  if (!this->RadiusSet || !(this->Radius == radius))
+  {
+    this->Radius = radius;
+    this->RadiusSet = true;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkFisheyeSliceFilter::SetInnerRadius(double innerRadius)
+{
+  if (!this->InnerRadiusSet || !(this->InnerRadius == innerRadius))
+  {
+    this->InnerRadius = innerRadius;
+    this->InnerRadiusSet = true;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkFisheyeSliceFilter::ResetLensToInputDefaults()
+{
+  this->SliceIndexSet = this->CenterSet = this->RadiusSet = this->InnerRadiusSet = false;
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+int vtkFisheyeSliceFilter::ClampedSliceIndex(const int wholeExtent[6], bool warn)
+{
+  int uAxis, vAxis, nAxis;
+  vtkFisheyeSliceFrame::GetAxes(this->SliceOrientation, uAxis, vAxis, nAxis);
+  const int first = wholeExtent[2 * nAxis];
+  const int last = wholeExtent[2 * nAxis + 1];
+  if (!this->SliceIndexSet)
+  {
+    return static_cast<int>(std::floor(0.5 * (static_cast<double>(first) + last)));
+  }
+  const int clamped = std::max(first, std::min(last, this->SliceIndex));
+  if (warn && clamped != this->SliceIndex)
+  {
+    vtkWarningMacro("SliceIndex " << this->SliceIndex << " is outside the input's "
+                                  << vtkFisheyeSliceFrame::GetOrientationName(this->SliceOrientation)
+                                  << " slice range [" << first << ", " << last
+                                  << "]; using slice " << clamped << ".");
+  }
+  return clamped;
+}
+
+//------------------------------------------------------------------------------
+int vtkFisheyeSliceFilter::RequestInformation(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+
+  int whole[6] = { 0, -1, 0, -1, 0, -1 };
+  double origin[3] = { 0.0, 0.0, 0.0 };
+  double spacing[3] = { 1.0, 1.0, 1.0 };
+  if (inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+  {
+    inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
+  }
+  if (inInfo->Has(vtkDataObject::ORIGIN()))
+  {
+    inInfo->Get(vtkDataObject::ORIGIN(), origin);
+  }
+  if (inInfo->Has(vtkDataObject::SPACING()))
+  {
+    inInfo->Get(vtkDataObject::SPACING(), spacing);
+  }
+
+  const vtkFisheyeSliceFrame frame(this->SliceOrientation, whole, origin, spacing);
+  this->SliceIndexRange[0] = frame.GetFirstSlice();
+  this->SliceIndexRange[1] = frame.GetLastSlice();
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    const double a = origin[axis] + whole[2 * axis] * spacing[axis];
+    const double b = origin[axis] + whole[2 * axis + 1] * spacing[axis];
+    this->InputBounds[2 * axis] = std::min(a, b);
+    this->InputBounds[2 * axis + 1] = std::max(a, b);
+  }
+  const double r = IsEmptyExtent(whole) ? 0.0 : DefaultRadius(frame);
+  this->RadiusDefault[0] = this->RadiusDefault[1] = r;
+  this->InnerRadiusDefault[0] = this->InnerRadiusDefault[1] = r * DefaultInnerRadiusRatio;
+
+  int outWhole[6];
+  std::copy(whole, whole + 6, outWhole);
+  if (this->OutputMode == OUTPUT_SLICE && !IsEmptyExtent(whole))
+  {
+    const int n = this->ClampedSliceIndex(whole, true);
+    outWhole[2 * frame.GetNormalAxis()] = outWhole[2 * frame.GetNormalAxis() + 1] = n;
+  }
+  outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), outWhole, 6);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkFisheyeSliceFilter::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+
+  int whole[6];
+  inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
+  if (IsEmptyExtent(whole))
+  {
+    inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), whole, 6);
+    return 1;
+  }
+  int uAxis, vAxis, nAxis;
+  vtkFisheyeSliceFrame::GetAxes(this->SliceOrientation, uAxis, vAxis, nAxis);
+
+  // The lens needs the whole slice in-plane; along the normal only what is asked for. Ask for
+  // less than the whole extent only from producers that say they can deliver sub-extents:
+  // some readers (vtkMetaImageReader among them) read the whole file whatever is asked for.
+  int requested[6];
+  std::copy(whole, whole + 6, requested);
+  const bool canStream = inInfo->Has(vtkAlgorithm::CAN_PRODUCE_SUB_EXTENT()) &&
+    inInfo->Get(vtkAlgorithm::CAN_PRODUCE_SUB_EXTENT()) != 0;
+  if (canStream && this->OutputMode == OUTPUT_SLICE)
+  {
+    requested[2 * nAxis] = requested[2 * nAxis + 1] = this->ClampedSliceIndex(whole, false);
+  }
+  else if (canStream && outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT()))
+  {
+    int outUpdate[6];
+    outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), outUpdate);
+    requested[2 * nAxis] = std::max(whole[2 * nAxis], outUpdate[2 * nAxis]);
+    requested[2 * nAxis + 1] = std::min(whole[2 * nAxis + 1], outUpdate[2 * nAxis + 1]);
+    if (requested[2 * nAxis + 1] < requested[2 * nAxis])
+    {
+      requested[2 * nAxis + 1] = requested[2 * nAxis];
+    }
+  }
+  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), requested, 6);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkFisheyeSliceFilter::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkImageData* input = vtkImageData::GetData(inputVector[0]);
+  vtkImageData* output = vtkImageData::GetData(outputVector);
+  if (!input || !output)
+  {
+    vtkErrorMacro("Input and output must be vtkImageData.");
+    return 0;
+  }
+  output->Initialize();
+
+  int ext[6];
+  input->GetExtent(ext);
+  if (IsEmptyExtent(ext) || input->GetNumberOfPoints() == 0)
+  {
+    vtkWarningMacro("Input image is empty; the output is empty.");
+    return 1;
+  }
+
+  const vtkFisheyeSliceFrame frame(
+    this->SliceOrientation, ext, input->GetOrigin(), input->GetSpacing());
+  const int nAxis = frame.GetNormalAxis();
+  const char* orientation = vtkFisheyeSliceFrame::GetOrientationName(this->SliceOrientation);
+  const int sliceIndex = this->ClampedSliceIndex(ext, false);
+
+  // Output extent: the slice, or the input's extent along the normal.
+  int outExt[6];
+  std::copy(ext, ext + 6, outExt);
+  if (this->OutputMode == OUTPUT_SLICE)
+  {
+    outExt[2 * nAxis] = outExt[2 * nAxis + 1] = sliceIndex;
+  }
+
+  // Effective lens parameters: explicit values, or the input's defaults.
+  double cu, cv;
+  frame.GetCenter(cu, cv);
+  if (this->CenterSet)
+  {
+    frame.WorldToSlice(this->Center, cu, cv);
+  }
+  const double radius = this->RadiusSet ? this->Radius : DefaultRadius(frame);
+  const double innerRadius =
+    this->InnerRadiusSet ? this->InnerRadius : radius * DefaultInnerRadiusRatio;
+
+  // Decide whether the lens can be applied; say why not, naming the property.
+  bool warp = this->LensEnabled != 0;
+  if (warp)
+  {
+    std::ostringstream why;
+    bool error = true;
+    double bounds[4];
+    frame.GetBounds(bounds);
+    if (!frame.IsTwoDimensional())
+    {
+      why << "SliceOrientation " << orientation << " needs more than one sample along both "
+          << "in-plane axes, but the input's extent is [" << ext[0] << ", " << ext[1] << ", "
+          << ext[2] << ", " << ext[3] << ", " << ext[4] << ", " << ext[5]
+          << "]; choose the orientation the image lies in.";
+    }
+    else if (!std::isfinite(this->Center[0]) || !std::isfinite(this->Center[1]) ||
+      !std::isfinite(this->Center[2]))
+    {
+      why << "Center (" << this->Center[0] << ", " << this->Center[1] << ", " << this->Center[2]
+          << ") must be finite.";
+    }
+    else if (!std::isfinite(radius) || radius <= 0.0)
+    {
+      why << "Radius (" << radius << ") must be a finite number > 0.";
+    }
+    else if (!std::isfinite(innerRadius) || innerRadius <= 0.0 || innerRadius > radius)
+    {
+      why << "InnerRadius (" << innerRadius << ") must be > 0 and <= Radius (" << radius << ").";
+    }
+    else if (DistanceToRectangle(cu, cv, bounds) >= radius)
+    {
+      error = false;
+      why << "Center (" << this->Center[0] << ", " << this->Center[1] << ", " << this->Center[2]
+          << ") puts the whole lens (Radius " << radius << ") off the " << orientation
+          << " slice [" << bounds[0] << ", " << bounds[1] << "] x [" << bounds[2] << ", "
+          << bounds[3] << "].";
+    }
+    if (!why.str().empty())
+    {
+      if (error)
+      {
+        vtkErrorMacro(<< why.str() << " The slice is passed through without the lens.");
+      }
+      else
+      {
+        vtkWarningMacro(<< why.str() << " The slice is passed through without the lens.");
+      }
+      warp = false;
+    }
+  }
+
+  if (!warp)
+  {
+    // Pass-through: shallow when the input holds exactly the output, else the output's extent.
+    output->ShallowCopy(input);
+    if (!std::equal(ext, ext + 6, outExt))
+    {
+      output->Crop(outExt);
+    }
+    return 1;
+  }
+
+  if (!this->WarnedCellData && input->GetCellData()->GetNumberOfArrays() > 0)
+  {
+    vtkWarningMacro("The lens warps point data only; cell data is not passed to the output.");
+    this->WarnedCellData = true;
+  }
+  if (!this->WarnedDirection && !input->GetDirectionMatrix()->IsIdentity())
+  {
+    vtkWarningMacro("The input has a non-identity direction matrix; the lens works in index-"
+                    "aligned world coordinates (origin + index * spacing).");
+    this->WarnedDirection = true;
+  }
+
+  // The lens mapping, solved once, sampled once per output pixel of the slice.
+  vtkFisheyeLensLandmarks landmarks;
+  landmarks.Compute(frame, cu, cv, radius, innerRadius);
+  vtkFisheyeThinPlateSplineMapping mapping;
+  mapping.SetLandmarks(landmarks);
+
+  const int* local = frame.GetLocalExtent();
+  const int nu = frame.GetNumberOfU();
+  const int nv = frame.GetNumberOfV();
+  vtkNew<vtkFloatArray> positions;
+  positions->SetNumberOfComponents(2);
+  positions->SetNumberOfTuples(static_cast<vtkIdType>(nu) * nv);
+  float* pos = positions->GetPointer(0);
+  vtkSMPTools::For(0, nv, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType row = begin; row < end; ++row)
+    {
+      const double v = frame.IndexToV(static_cast<double>(local[2] + row));
+      for (int col = 0; col < nu; ++col)
+      {
+        double p[2];
+        mapping.Map(frame.IndexToU(static_cast<double>(local[0] + col)), v, p);
+        float* out = pos + 2 * (row * nu + col);
+        out[0] = static_cast<float>(frame.UToIndex(p[0]) - local[0]);
+        out[1] = static_cast<float>(frame.VToIndex(p[1]) - local[2]);
+      }
+    }
+  });
+
+  output->SetExtent(outExt);
+  output->SetOrigin(input->GetOrigin());
+  output->SetSpacing(input->GetSpacing());
+  output->SetDirectionMatrix(input->GetDirectionMatrix());
+  output->GetFieldData()->PassData(input->GetFieldData());
+
+  vtkPointData* inPD = input->GetPointData();
+  vtkPointData* outPD = output->GetPointData();
+  const vtkIdType outTuples = output->GetNumberOfPoints();
+  const int firstSlice = outExt[2 * nAxis];
+  const int lastSlice = outExt[2 * nAxis + 1];
+  const int numSlices = lastSlice - firstSlice + 1;
+  const int numArrays = inPD->GetNumberOfArrays();
+  for (int a = 0; a < numArrays; ++a)
+  {
+    vtkDataArray* in = inPD->GetArray(a);
+    if (!in)
+    {
+      vtkAbstractArray* abstract = inPD->GetAbstractArray(a);
+      vtkWarningMacro("Point array '" << (abstract && abstract->GetName() ? abstract->GetName() : "")
+                                      << "' is not numeric; it is not passed to the output.");
+      continue;
+    }
+    vtkSmartPointer<vtkDataArray> out = vtkSmartPointer<vtkDataArray>::Take(in->NewInstance());
+    out->SetName(in->GetName());
+    out->SetNumberOfComponents(in->GetNumberOfComponents());
+    for (int c = 0; c < in->GetNumberOfComponents(); ++c)
+    {
+      if (const char* name = in->GetComponentName(c))
+      {
+        out->SetComponentName(c, name);
+      }
+    }
+    out->SetNumberOfTuples(outTuples);
+    for (int k = firstSlice; k <= lastSlice; ++k)
+    {
+      const vtkFisheyeSliceResampler::Slice inSlice = MakeSlice(ext, frame, k);
+      const vtkFisheyeSliceResampler::Slice outSlice = MakeSlice(outExt, frame, k);
+      if (!vtkFisheyeSliceResampler::Resample(
+            in, inSlice, pos, this->Interpolation, out, outSlice))
+      {
+        vtkErrorMacro("Could not resample point array '" << (in->GetName() ? in->GetName() : "")
+                                                         << "'.");
+        return 0;
+      }
+      if (numSlices > 1)
+      {
+        this->UpdateProgress(
+          (a + static_cast<double>(k - firstSlice + 1) / numSlices) / numArrays);
+      }
+    }
+    const int index = outPD->AddArray(out);
+    for (int attribute = 0; attribute < vtkDataSetAttributes::NUM_ATTRIBUTES; ++attribute)
+    {
+      if (inPD->GetAbstractAttribute(attribute) == in)
+      {
+        outPD->SetActiveAttribute(index, attribute);
+      }
+    }
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkFisheyeSliceFilter::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "SliceOrientation: "
+     << vtkFisheyeSliceFrame::GetOrientationName(this->SliceOrientation) << "\n";
+  os << indent << "SliceIndex: " << this->SliceIndex
+     << (this->SliceIndexSet ? "" : " (unset: middle slice)") << "\n";
+  os << indent << "Center: (" << this->Center[0] << ", " << this->Center[1] << ", "
+     << this->Center[2] << ")" << (this->CenterSet ? "" : " (unset: slice centre)") << "\n";
+  os << indent << "Radius: " << this->Radius << (this->RadiusSet ? "" : " (unset: default)")
+     << "\n";
+  os << indent << "InnerRadius: " << this->InnerRadius
+     << (this->InnerRadiusSet ? "" : " (unset: default)") << "\n";
+  os << indent << "Interpolation: " << InterpolationName(this->Interpolation) << "\n";
+  os << indent << "OutputMode: " << (this->OutputMode == OUTPUT_VOLUME ? "Volume" : "Slice")
+     << "\n";
+  os << indent << "LensEnabled: " << this->LensEnabled << "\n";
+  os << indent << "SliceIndexRange: [" << this->SliceIndexRange[0] << ", "
+     << this->SliceIndexRange[1] << "]\n";
+  os << indent << "InputBounds: [" << this->InputBounds[0] << ", " << this->InputBounds[1] << ", "
+     << this->InputBounds[2] << ", " << this->InputBounds[3] << ", " << this->InputBounds[4]
+     << ", " << this->InputBounds[5] << "]\n";
+  os << indent << "RadiusDefault: " << this->RadiusDefault[0] << "\n";
+  os << indent << "InnerRadiusDefault: " << this->InnerRadiusDefault[0] << "\n";
+  os << indent << "WarnedCellData: " << this->WarnedCellData << "\n";
+  os << indent << "WarnedDirection: " << this->WarnedDirection << "\n";
+}

@@ -1,0 +1,199 @@
+/**
+ * @class   vtkFisheyeSliceFilter
+ * @brief   Fish-eye lens on an axis-aligned slice of an image (thesis thin-plate-spline lens).
+ *
+ * vtkFisheyeSliceFilter magnifies a disc of an image slice in place while keeping its context,
+ * as the thesis "Fish-eye lens for CT slice views" does: 32 landmarks (vtkFisheyeLensLandmarks)
+ * define a 2D thin-plate spline (vtkFisheyeThinPlateSplineMapping, R2LogR, sigma 1) solved in
+ * slice-local coordinates, and an output point p shows the input at T(p). Points that map
+ * outside the slice take the nearest edge sample's value.
+ *
+ * Properties:
+ * - SliceOrientation (XY, YZ, XZ) and SliceIndex (index along the normal; default the middle
+ *   slice, clamped to the extent with a warning);
+ * - Center (world coordinates; the component along the normal is ignored; default the centre
+ *   of the slice's bounds), Radius and InnerRadius (world units; defaults
+ *   R = min(80 px, 0.4 L), Ri = R * 70 / 80 with px the smaller in-plane spacing and L the
+ *   smaller in-plane side of the slice's bounds). Ri < R magnifies, Ri == R is the identity;
+ * - Interpolation (nearest, linear, cubic);
+ * - OutputMode: Slice (the one slice at SliceIndex, lying exactly on the input) or Volume (every
+ *   slice along the normal warped by the same 2D lens);
+ * - LensEnabled: off passes the data through unchanged (shallowly whenever the input holds no
+ *   more than the output).
+ *
+ * Until SliceIndex, Center, Radius or InnerRadius is set, its default is derived from the
+ * input; ResetLensToInputDefaults() returns to that. The same defaults are published after
+ * RequestInformation by the Get...Default() methods (ParaView's domains read them).
+ *
+ * All point-data arrays of any numeric type and component count are warped and the active
+ * attributes stay active; cell data is dropped (with a warning once). Invalid lens settings
+ * give an error naming the property and the unwarped slice or volume. The input is never
+ * modified.
+ */
+
+#ifndef vtkFisheyeSliceFilter_h
+#define vtkFisheyeSliceFilter_h
+
+#include "FisheyeLensFiltersModule.h" // for export macro
+#include "vtkImageAlgorithm.h"
+
+class FISHEYELENSFILTERS_EXPORT vtkFisheyeSliceFilter : public vtkImageAlgorithm
+{
+public:
+  static vtkFisheyeSliceFilter* New();
+  vtkTypeMacro(vtkFisheyeSliceFilter, vtkImageAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum SliceOrientations
+  {
+    SLICE_XY = 0,
+    SLICE_YZ = 1,
+    SLICE_XZ = 2
+  };
+
+  enum OutputModes
+  {
+    OUTPUT_SLICE = 0,
+    OUTPUT_VOLUME = 1
+  };
+
+  enum Interpolations
+  {
+    INTERPOLATION_NEAREST = 0,
+    INTERPOLATION_LINEAR = 1,
+    INTERPOLATION_CUBIC = 2
+  };
+
+  ///@{
+  /**
+   * Orientation of the slice: XY (normal z), YZ (normal x) or XZ (normal y). Default XY.
+   */
+  vtkSetClampMacro(SliceOrientation, int, SLICE_XY, SLICE_XZ);
+  vtkGetMacro(SliceOrientation, int);
+  void SetSliceOrientationToXY() { this->SetSliceOrientation(SLICE_XY); }
+  void SetSliceOrientationToYZ() { this->SetSliceOrientation(SLICE_YZ); }
+  void SetSliceOrientationToXZ() { this->SetSliceOrientation(SLICE_XZ); }
+  ///@}
+
+  ///@{
+  /**
+   * Index of the slice along the normal. Default (until set): the middle slice,
+   * (first + last) / 2 rounded down. Out-of-range values are clamped with a warning.
+   */
+  void SetSliceIndex(int index);
+  vtkGetMacro(SliceIndex, int);
+  ///@}
+
+  ///@{
+  /**
+   * Lens centre in world coordinates; the component along the slice normal is ignored.
+   * Default (until set): the centre of the slice's bounds.
+   */
+  void SetCenter(double x, double y, double z);
+  void SetCenter(const double center[3]) { this->SetCenter(center[0], center[1], center[2]); }
+  vtkGetVector3Macro(Center, double);
+  ///@}
+
+  ///@{
+  /**
+   * Lens radius R in world units (> 0). Default (until set): min(80 px, 0.4 L).
+   */
+  void SetRadius(double radius);
+  vtkGetMacro(Radius, double);
+  ///@}
+
+  ///@{
+  /**
+   * Inner radius Ri in world units, 0 < Ri <= R: the input disc of radius Ri is shown inside
+   * the lens disc of radius R. Default (until set): R * 70 / 80.
+   */
+  void SetInnerRadius(double innerRadius);
+  vtkGetMacro(InnerRadius, double);
+  ///@}
+
+  /**
+   * Forget SliceIndex, Center, Radius and InnerRadius: use the input-derived defaults again.
+   */
+  void ResetLensToInputDefaults();
+
+  ///@{
+  /**
+   * Interpolation of the warped samples. Default linear.
+   */
+  vtkSetClampMacro(Interpolation, int, INTERPOLATION_NEAREST, INTERPOLATION_CUBIC);
+  vtkGetMacro(Interpolation, int);
+  ///@}
+
+  ///@{
+  /**
+   * Slice (default): the one slice at SliceIndex; Volume: every slice along the normal.
+   */
+  vtkSetClampMacro(OutputMode, int, OUTPUT_SLICE, OUTPUT_VOLUME);
+  vtkGetMacro(OutputMode, int);
+  ///@}
+
+  ///@{
+  /**
+   * When off, the slice (or volume) passes through unwarped. Default on.
+   */
+  vtkSetClampMacro(LensEnabled, vtkTypeBool, 0, 1);
+  vtkGetMacro(LensEnabled, vtkTypeBool);
+  vtkBooleanMacro(LensEnabled, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /**
+   * Input-derived values, valid after RequestInformation (UpdateInformation()): the slice
+   * index range along the normal [first, last], the input's bounds (xmin, xmax, ymin, ymax,
+   * zmin, zmax), and the default Radius / InnerRadius (both entries equal). ParaView's domains
+   * derive the properties' defaults from these.
+   */
+  vtkGetVector2Macro(SliceIndexRange, int);
+  vtkGetVector6Macro(InputBounds, double);
+  vtkGetVector2Macro(RadiusDefault, double);
+  vtkGetVector2Macro(InnerRadiusDefault, double);
+  ///@}
+
+protected:
+  vtkFisheyeSliceFilter();
+  ~vtkFisheyeSliceFilter() override;
+
+  int RequestInformation(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+  int RequestUpdateExtent(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+  int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+
+  int SliceOrientation = SLICE_XY;
+  int SliceIndex = 0;
+  double Center[3] = { 0.0, 0.0, 0.0 };
+  double Radius = 1.0;
+  double InnerRadius = 1.0;
+  int Interpolation = INTERPOLATION_LINEAR;
+  int OutputMode = OUTPUT_SLICE;
+  vtkTypeBool LensEnabled = 1;
+
+  // Which lens properties were set explicitly (the others follow the input).
+  bool SliceIndexSet = false;
+  bool CenterSet = false;
+  bool RadiusSet = false;
+  bool InnerRadiusSet = false;
+
+  int SliceIndexRange[2] = { 0, 0 };
+  double InputBounds[6] = { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 };
+  double RadiusDefault[2] = { 0.0, 0.0 };
+  double InnerRadiusDefault[2] = { 0.0, 0.0 };
+
+  // One-time warnings.
+  bool WarnedCellData = false;
+  bool WarnedDirection = false;
+
+private:
+  vtkFisheyeSliceFilter(const vtkFisheyeSliceFilter&) = delete;
+  void operator=(const vtkFisheyeSliceFilter&) = delete;
+
+  int ClampedSliceIndex(const int wholeExtent[6], bool warn);
+};
+
+#endif

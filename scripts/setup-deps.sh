@@ -1,0 +1,49 @@
+#!/usr/bin/env bash
+# Installs the Debian bookworm packages FisheyeLens needs to build, run and test.
+# Idempotent: when every package is already installed it only checks and returns (seconds).
+# Never installs python3-vtk9 or libvtk9-dev: they conflict with python3-paraview and break pvpython.
+set -euo pipefail
+
+packages=(
+  paraview paraview-dev python3-paraview
+  qtbase5-dev libqt5svg5-dev libutfcpp-dev qttools5-dev libqt5x11extras5-dev
+  qtxmlpatterns5-dev-tools libqt5opengl5-dev
+  libhdf5-dev libnetcdf-dev libopenmpi-dev libxml2-dev liblzma-dev liblz4-dev libjpeg-dev
+  libtiff-dev libpng-dev zlib1g-dev libtheora-dev libglew-dev libgl2ps-dev libgdal-dev
+  libfreetype-dev libavcodec-dev libavformat-dev libavutil-dev libswscale-dev libeigen3-dev
+  libexpat1-dev libboost-dev libdouble-conversion-dev libx11-dev libgl-dev libxt-dev
+  python3-dev python3-mpi4py python3-numpy
+  xvfb xauth
+  cmake g++ make
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  exit 0
+fi
+
+if [ "$(id -u)" -ne 0 ]; then
+  echo "setup-deps: missing packages: ${missing[*]}" >&2
+  echo "setup-deps: run as root (or install them with sudo apt-get install)" >&2
+  exit 1
+fi
+
+echo "setup-deps: installing ${#missing[@]} Debian packages (a few minutes the first time)"
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -qq
+apt-get install -y -q --no-install-recommends "${missing[@]}" >/tmp/fisheyelens-apt.log 2>&1 || {
+  tail -40 /tmp/fisheyelens-apt.log >&2
+  exit 1
+}
+# Guard against the package that silently removes pvpython.
+if ! command -v pvpython >/dev/null 2>&1; then
+  echo "setup-deps: pvpython is missing after install (python3-vtk9 conflict?)" >&2
+  exit 1
+fi
+echo "setup-deps: done"
