@@ -4,6 +4,7 @@ set(classes
 
 set(nowrap_classes
   vtkFisheyeLensLandmarks
+  vtkFisheyeParallel
   vtkFisheyeSliceFrame
   vtkFisheyeSliceResampler
   vtkFisheyeThinPlateSplineMapping)

@@ -6,6 +6,7 @@
 #include "vtkDataSetAttributes.h"
 #include "vtkFieldData.h"
 #include "vtkFisheyeLensLandmarks.h"
+#include "vtkFisheyeParallel.h"
 #include "vtkFisheyeSliceFrame.h"
 #include "vtkFisheyeSliceResampler.h"
 #include "vtkFisheyeThinPlateSplineMapping.h"
@@ -16,7 +17,6 @@
 #include "vtkMatrix3x3.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
-#include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
@@ -399,7 +399,7 @@ int vtkFisheyeSliceFilter::RequestData(
   positions->SetNumberOfComponents(2);
   positions->SetNumberOfTuples(static_cast<vtkIdType>(nu) * nv);
   float* pos = positions->GetPointer(0);
-  vtkSMPTools::For(0, nv, [&](vtkIdType begin, vtkIdType end) {
+  vtkFisheyeParallel::For(0, nv, this->NumberOfThreads, 1, [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType row = begin; row < end; ++row)
     {
       const double v = frame.IndexToV(static_cast<double>(local[2] + row));
@@ -453,7 +453,7 @@ int vtkFisheyeSliceFilter::RequestData(
       const vtkFisheyeSliceResampler::Slice inSlice = MakeSlice(ext, frame, k);
       const vtkFisheyeSliceResampler::Slice outSlice = MakeSlice(outExt, frame, k);
       if (!vtkFisheyeSliceResampler::Resample(
-            in, inSlice, pos, this->Interpolation, out, outSlice))
+            in, inSlice, pos, this->Interpolation, out, outSlice, this->NumberOfThreads))
       {
         vtkErrorMacro("Could not resample point array '" << (in->GetName() ? in->GetName() : "")
                                                          << "'.");
@@ -495,6 +495,7 @@ void vtkFisheyeSliceFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "OutputMode: " << (this->OutputMode == OUTPUT_VOLUME ? "Volume" : "Slice")
      << "\n";
   os << indent << "LensEnabled: " << this->LensEnabled << "\n";
+  os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "SliceIndexRange: [" << this->SliceIndexRange[0] << ", "
      << this->SliceIndexRange[1] << "]\n";
   os << indent << "InputBounds: [" << this->InputBounds[0] << ", " << this->InputBounds[1] << ", "

@@ -143,6 +143,15 @@ public:
 
   ///@{
   /**
+   * Threads for the per-pixel work (0, the default: all hardware threads). The filter runs
+   * its own threads, independent of vtkSMPTools' backend and vtkMultiThreader's global cap.
+   */
+  vtkSetClampMacro(NumberOfThreads, int, 0, 1024);
+  vtkGetMacro(NumberOfThreads, int);
+  ///@}
+
+  ///@{
+  /**
    * Input-derived values, valid after RequestInformation (UpdateInformation()): the slice
    * index range along the normal [first, last], the input's bounds (xmin, xmax, ymin, ymax,
    * zmin, zmax), and the default Radius / InnerRadius (both entries equal). ParaView's domains
@@ -173,6 +182,7 @@ protected:
   int Interpolation = INTERPOLATION_LINEAR;
   int OutputMode = OUTPUT_SLICE;
   vtkTypeBool LensEnabled = 1;
+  int NumberOfThreads = 0;
 
   // Which lens properties were set explicitly (the others follow the input).
   bool SliceIndexSet = false;

@@ -1,7 +1,7 @@
 #include "vtkFisheyeSliceResampler.h"
 
 #include "vtkDataArray.h"
-#include "vtkSMPTools.h"
+#include "vtkFisheyeParallel.h"
 
 #include <algorithm>
 #include <cmath>
@@ -154,9 +154,11 @@ void ResampleRows(const Access& a, const vtkFisheyeSliceResampler::Slice& s, con
 //------------------------------------------------------------------------------
 template <typename Access>
 void ResampleParallel(const Access& a, const vtkFisheyeSliceResampler::Slice& s,
-  const float* positions, int interpolation, const vtkFisheyeSliceResampler::Slice& o)
+  const float* positions, int interpolation, const vtkFisheyeSliceResampler::Slice& o,
+  int threads)
 {
-  vtkSMPTools::For(0, s.NumberOfV, [&](vtkIdType begin, vtkIdType end) {
+  const vtkIdType minRows = std::max<vtkIdType>(1, 16384 / std::max(1, s.NumberOfU));
+  vtkFisheyeParallel::For(0, s.NumberOfV, threads, minRows, [&](vtkIdType begin, vtkIdType end) {
     ResampleRows(a, s, positions, interpolation, o, begin, end);
   });
 }
@@ -165,17 +167,18 @@ void ResampleParallel(const Access& a, const vtkFisheyeSliceResampler::Slice& s,
 template <typename T>
 void ResampleTyped(vtkDataArray* input, const vtkFisheyeSliceResampler::Slice& s,
   const float* positions, int interpolation, vtkDataArray* output,
-  const vtkFisheyeSliceResampler::Slice& o)
+  const vtkFisheyeSliceResampler::Slice& o, int threads)
 {
   RawAccess<T> a{ static_cast<const T*>(input->GetVoidPointer(0)),
     static_cast<T*>(output->GetVoidPointer(0)), input->GetNumberOfComponents() };
-  ResampleParallel(a, s, positions, interpolation, o);
+  ResampleParallel(a, s, positions, interpolation, o, threads);
 }
 } // namespace
 
 //------------------------------------------------------------------------------
 bool vtkFisheyeSliceResampler::Resample(vtkDataArray* input, const Slice& slice,
-  const float* positions, int interpolation, vtkDataArray* output, const Slice& outputSlice)
+  const float* positions, int interpolation, vtkDataArray* output, const Slice& outputSlice,
+  int threads)
 {
   const auto lastTuple = [](const Slice& s) {
     return s.Offset + (s.NumberOfU - 1) * s.StrideU + (s.NumberOfV - 1) * s.StrideV;
@@ -195,8 +198,8 @@ bool vtkFisheyeSliceResampler::Resample(vtkDataArray* input, const Slice& slice,
     bool done = true;
     switch (input->GetDataType())
     {
-      vtkTemplateMacro(ResampleTyped<VTK_TT>(input, slice, positions, interpolation, output,
-        outputSlice));
+      vtkTemplateMacro(ResampleTyped<VTK_TT>(
+        input, slice, positions, interpolation, output, outputSlice, threads));
       default:
         done = false;
         break;

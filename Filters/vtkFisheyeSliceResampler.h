@@ -46,10 +46,11 @@ public:
   /**
    * Fill `outputSlice` of `output` (same number of components as `input`, same slice size) with
    * `inputSlice` of `input` sampled at `positions` (2 floats per output sample, row by row, u
-   * fastest). Returns false when the arrays or slices do not match.
+   * fastest), on up to `threads` threads (0 = all). Returns false when the arrays or slices do
+   * not match.
    */
   static bool Resample(vtkDataArray* input, const Slice& inputSlice, const float* positions,
-    int interpolation, vtkDataArray* output, const Slice& outputSlice);
+    int interpolation, vtkDataArray* output, const Slice& outputSlice, int threads = 0);
 };
 
 #endif

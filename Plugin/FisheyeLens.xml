@@ -204,6 +204,19 @@
         </Documentation>
       </IntVectorProperty>
 
+      <IntVectorProperty name="NumberOfThreads"
+                         label="Number Of Threads"
+                         command="SetNumberOfThreads"
+                         number_of_elements="1"
+                         default_values="0"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="1024" />
+        <Documentation>
+          Threads for the lens' per-pixel work; 0 (the default) uses every core. The filter
+          runs its own threads, whatever ParaView's SMP backend is.
+        </Documentation>
+      </IntVectorProperty>
+
       <PropertyGroup label="Slice">
         <Property name="SliceOrientation" />
         <Property name="SliceIndex" />
