@@ -1,1 +1,66 @@
-# tests
+# Tests of the FisheyeLens plugin as users meet it: pvpython with the plugin loaded, a rendering
+# baseline, and the server-manager XML. Added by the top-level CMakeLists when BUILD_TESTING is ON.
+#
+#   Plugin.Phantom.Small / Plugin.Phantom.Full   fixtures: write phantoms into the build tree
+#   Plugin.Python.Defaults                        defaults, output geometry, LensEnabled 0, input kept
+#   Plugin.Python.PoreMagnification.Small|Full    pore area factor vs an independent numpy TPS
+#   Plugin.Python.Rendering                       view vs Data/Baseline/TestFisheyeRendering.png
+#   Plugin.XMLDocumentation                       every property documented, pvpython names
+#
+# The rendering test needs an X display: scripts/test.sh runs ctest under xvfb-run.
+
+set(_fisheye_py "${CMAKE_CURRENT_SOURCE_DIR}/Python")
+set(_fisheye_data "${CMAKE_CURRENT_BINARY_DIR}/Data")
+set(_fisheye_temp "${CMAKE_CURRENT_BINARY_DIR}/Temporary")
+set(_fisheye_plugin "$<TARGET_FILE:FisheyeLens>")
+set(_fisheye_pvpython "$<TARGET_FILE:ParaView::pvpython>")
+set(_fisheye_small "${_fisheye_data}/phantom-small.mhd")
+set(_fisheye_full "${_fisheye_data}/phantom-full.mhd")
+file(MAKE_DIRECTORY "${_fisheye_data}" "${_fisheye_temp}")
+
+# Fixtures: the phantoms, generated at test time by the project's own tool.
+add_test(NAME Plugin.Phantom.Small
+  COMMAND fisheye-phantom "${_fisheye_small}" --size 200 30 200 --spacing 10.5)
+set_tests_properties(Plugin.Phantom.Small PROPERTIES
+  FIXTURES_SETUP FisheyePhantomSmall LABELS "FisheyeLens;Plugin")
+# Full size (800 x 75 x 800, the main job's data): about 3 s and 96 MB.
+add_test(NAME Plugin.Phantom.Full
+  COMMAND fisheye-phantom "${_fisheye_full}" --size 800 75 800 --spacing 10.5)
+set_tests_properties(Plugin.Phantom.Full PROPERTIES
+  FIXTURES_SETUP FisheyePhantomFull LABELS "FisheyeLens;Plugin")
+
+function (fisheye_add_pvpython_test name fixture)
+  add_test(NAME Plugin.Python.${name}
+    COMMAND "${_fisheye_pvpython}" --dr ${ARGN})
+  set_tests_properties(Plugin.Python.${name} PROPERTIES
+    FIXTURES_REQUIRED ${fixture}
+    LABELS "FisheyeLens;Plugin;Python"
+    TIMEOUT 300
+    # A test that prints FAIL must not pass whatever its exit status.
+    FAIL_REGULAR_EXPRESSION "FAIL:|Traceback")
+endfunction ()
+
+fisheye_add_pvpython_test(Defaults FisheyePhantomSmall
+  "${_fisheye_py}/TestFisheyeDefaults.py" "${_fisheye_plugin}" "${_fisheye_small}"
+  "${_fisheye_temp}")
+
+fisheye_add_pvpython_test(PoreMagnification.Small FisheyePhantomSmall
+  "${_fisheye_py}/TestFisheyePoreMagnification.py" "${_fisheye_plugin}" "${_fisheye_small}")
+fisheye_add_pvpython_test(PoreMagnification.Full FisheyePhantomFull
+  "${_fisheye_py}/TestFisheyePoreMagnification.py" "${_fisheye_plugin}" "${_fisheye_full}")
+
+# Rendering regression: a committed baseline made with Mesa llvmpipe under Xvfb. A missing or
+# different baseline fails; the rendered image is then Temporary/TestFisheyeRendering.png.
+fisheye_add_pvpython_test(Rendering FisheyePhantomSmall
+  "${_fisheye_py}/TestFisheyeRendering.py" "${_fisheye_plugin}" "${_fisheye_small}"
+  -V "${CMAKE_CURRENT_SOURCE_DIR}/Data/Baseline/TestFisheyeRendering.png"
+  -T "${_fisheye_temp}" --threshold 10)
+set_property(TEST Plugin.Python.Rendering APPEND PROPERTY LABELS "Rendering")
+
+# The XML: plain python3, no ParaView.
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME Plugin.XMLDocumentation
+  COMMAND "${Python3_EXECUTABLE}" "${_fisheye_py}/TestFisheyeXMLDocumentation.py"
+    "${PROJECT_SOURCE_DIR}/Plugin/FisheyeLens.xml")
+set_tests_properties(Plugin.XMLDocumentation PROPERTIES
+  LABELS "FisheyeLens;Plugin" FAIL_REGULAR_EXPRESSION "FAIL:|Traceback")
