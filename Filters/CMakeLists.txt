@@ -3,6 +3,7 @@ set(classes
   vtkFisheyeSliceFilter)
 
 set(nowrap_classes
+  vtkFisheyeDisplacementGrid
   vtkFisheyeLensLandmarks
   vtkFisheyeParallel
   vtkFisheyeSliceFrame

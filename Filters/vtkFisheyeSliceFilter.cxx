@@ -5,12 +5,12 @@
 #include "vtkDataArray.h"
 #include "vtkDataSetAttributes.h"
 #include "vtkFieldData.h"
+#include "vtkFisheyeDisplacementGrid.h"
 #include "vtkFisheyeLensLandmarks.h"
 #include "vtkFisheyeParallel.h"
 #include "vtkFisheyeSliceFrame.h"
 #include "vtkFisheyeSliceResampler.h"
 #include "vtkFisheyeThinPlateSplineMapping.h"
-#include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -23,6 +23,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <vector>
 
 vtkStandardNewMacro(vtkFisheyeSliceFilter);
 
@@ -386,33 +387,26 @@ int vtkFisheyeSliceFilter::RequestData(
     this->WarnedDirection = true;
   }
 
-  // The lens mapping, solved once, sampled once per output pixel of the slice.
+  // The lens: the thesis spline solved once per lens change, evaluated on grid nodes only.
   vtkFisheyeLensLandmarks landmarks;
   landmarks.Compute(frame, cu, cv, radius, innerRadius);
   vtkFisheyeThinPlateSplineMapping mapping;
-  mapping.SetLandmarks(landmarks);
-
-  const int* local = frame.GetLocalExtent();
-  const int nu = frame.GetNumberOfU();
-  const int nv = frame.GetNumberOfV();
-  vtkNew<vtkFloatArray> positions;
-  positions->SetNumberOfComponents(2);
-  positions->SetNumberOfTuples(static_cast<vtkIdType>(nu) * nv);
-  float* pos = positions->GetPointer(0);
-  vtkFisheyeParallel::For(0, nv, this->NumberOfThreads, 1, [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType row = begin; row < end; ++row)
+  if (!mapping.SetLandmarks(landmarks))
+  {
+    vtkErrorMacro("The lens landmarks for Center (" << cu << ", " << cv << ") and Radius " << radius
+                                                   << " give a singular spline; the slice is passed"
+                                                      " through without the lens.");
+    output->ShallowCopy(input);
+    if (!std::equal(ext, ext + 6, outExt))
     {
-      const double v = frame.IndexToV(static_cast<double>(local[2] + row));
-      for (int col = 0; col < nu; ++col)
-      {
-        double p[2];
-        mapping.Map(frame.IndexToU(static_cast<double>(local[0] + col)), v, p);
-        float* out = pos + 2 * (row * nu + col);
-        out[0] = static_cast<float>(frame.UToIndex(p[0]) - local[0]);
-        out[1] = static_cast<float>(frame.VToIndex(p[1]) - local[2]);
-      }
+      output->Crop(outExt);
     }
-  });
+    return 1;
+  }
+  vtkFisheyeDisplacementGrid grid;
+  grid.Build([&mapping](double u, double v, double out[2]) { mapping.Map(u, v, out); }, frame,
+    cu, cv, radius, vtkFisheyeDisplacementGrid::ThinPlateSplineSingularities(landmarks),
+    this->NumberOfThreads);
 
   output->SetExtent(outExt);
   output->SetOrigin(input->GetOrigin());
@@ -420,14 +414,15 @@ int vtkFisheyeSliceFilter::RequestData(
   output->SetDirectionMatrix(input->GetDirectionMatrix());
   output->GetFieldData()->PassData(input->GetFieldData());
 
+  // One output array per numeric input array; one resampler per array and output slice.
   vtkPointData* inPD = input->GetPointData();
   vtkPointData* outPD = output->GetPointData();
   const vtkIdType outTuples = output->GetNumberOfPoints();
   const int firstSlice = outExt[2 * nAxis];
-  const int lastSlice = outExt[2 * nAxis + 1];
-  const int numSlices = lastSlice - firstSlice + 1;
-  const int numArrays = inPD->GetNumberOfArrays();
-  for (int a = 0; a < numArrays; ++a)
+  const int numSlices = outExt[2 * nAxis + 1] - firstSlice + 1;
+  std::vector<vtkDataArray*> inArrays;
+  std::vector<vtkSmartPointer<vtkDataArray>> outArrays;
+  for (int a = 0; a < inPD->GetNumberOfArrays(); ++a)
   {
     vtkDataArray* in = inPD->GetArray(a);
     if (!in)
@@ -437,7 +432,7 @@ int vtkFisheyeSliceFilter::RequestData(
                                       << "' is not numeric; it is not passed to the output.");
       continue;
     }
-    vtkSmartPointer<vtkDataArray> out = vtkSmartPointer<vtkDataArray>::Take(in->NewInstance());
+    auto out = vtkSmartPointer<vtkDataArray>::Take(in->NewInstance());
     out->SetName(in->GetName());
     out->SetNumberOfComponents(in->GetNumberOfComponents());
     for (int c = 0; c < in->GetNumberOfComponents(); ++c)
@@ -448,27 +443,68 @@ int vtkFisheyeSliceFilter::RequestData(
       }
     }
     out->SetNumberOfTuples(outTuples);
-    for (int k = firstSlice; k <= lastSlice; ++k)
+    inArrays.push_back(in);
+    outArrays.push_back(out);
+  }
+
+  // Volume mode works in groups of slices so that progress is reported from this thread.
+  const int group = numSlices > 1 ? std::max(1, numSlices / 20) : 1;
+  const int nv = frame.GetNumberOfV();
+  std::vector<vtkFisheyeSliceResampler> parallel, sequential;
+  for (int k0 = 0; k0 < numSlices; k0 += group)
+  {
+    parallel.clear();
+    sequential.clear();
+    for (int k = k0; k < std::min(numSlices, k0 + group); ++k)
     {
-      const vtkFisheyeSliceResampler::Slice inSlice = MakeSlice(ext, frame, k);
-      const vtkFisheyeSliceResampler::Slice outSlice = MakeSlice(outExt, frame, k);
-      if (!vtkFisheyeSliceResampler::Resample(
-            in, inSlice, pos, this->Interpolation, out, outSlice, this->NumberOfThreads))
+      const vtkFisheyeSliceResampler::Slice inSlice = MakeSlice(ext, frame, firstSlice + k);
+      const vtkFisheyeSliceResampler::Slice outSlice = MakeSlice(outExt, frame, firstSlice + k);
+      for (size_t a = 0; a < inArrays.size(); ++a)
       {
-        vtkErrorMacro("Could not resample point array '" << (in->GetName() ? in->GetName() : "")
-                                                         << "'.");
-        return 0;
-      }
-      if (numSlices > 1)
-      {
-        this->UpdateProgress(
-          (a + static_cast<double>(k - firstSlice + 1) / numSlices) / numArrays);
+        vtkFisheyeSliceResampler r;
+        if (!r.Prepare(inArrays[a], inSlice, this->Interpolation, outArrays[a], outSlice))
+        {
+          vtkErrorMacro("Could not resample point array '"
+            << (inArrays[a]->GetName() ? inArrays[a]->GetName() : "") << "'.");
+          output->Initialize();
+          return 0;
+        }
+        (r.IsThreadSafe() ? parallel : sequential).push_back(r);
       }
     }
-    const int index = outPD->AddArray(out);
+    const auto resampleRows = [&](const std::vector<vtkFisheyeSliceResampler>& jobs,
+                                int threads) {
+      if (jobs.empty())
+      {
+        return;
+      }
+      const vtkIdType minRows = std::max(1, 8192 / std::max(1, frame.GetNumberOfU()));
+      vtkFisheyeParallel::For(0, nv, threads, minRows, [&](vtkIdType begin, vtkIdType end) {
+        std::vector<float> positions(2 * static_cast<size_t>(frame.GetNumberOfU()));
+        for (vtkIdType row = begin; row < end; ++row)
+        {
+          grid.ComputeRow(static_cast<int>(row), positions.data());
+          for (const vtkFisheyeSliceResampler& job : jobs)
+          {
+            job.ResampleRow(static_cast<int>(row), positions.data());
+          }
+        }
+      });
+    };
+    resampleRows(parallel, this->NumberOfThreads);
+    resampleRows(sequential, 1);
+    if (numSlices > 1)
+    {
+      this->UpdateProgress(static_cast<double>(std::min(numSlices, k0 + group)) / numSlices);
+    }
+  }
+
+  for (size_t a = 0; a < inArrays.size(); ++a)
+  {
+    const int index = outPD->AddArray(outArrays[a]);
     for (int attribute = 0; attribute < vtkDataSetAttributes::NUM_ATTRIBUTES; ++attribute)
     {
-      if (inPD->GetAbstractAttribute(attribute) == in)
+      if (inPD->GetAbstractAttribute(attribute) == inArrays[a])
       {
         outPD->SetActiveAttribute(index, attribute);
       }

@@ -1,13 +1,11 @@
 #include "vtkFisheyeSliceResampler.h"
 
 #include "vtkDataArray.h"
-#include "vtkFisheyeParallel.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <type_traits>
-#include <vector>
 
 namespace
 {
@@ -25,24 +23,22 @@ inline T ConvertSample(double value)
   return static_cast<T>(value);
 }
 
-//------------------------------------------------------------------------------
 inline int ClampIndex(int i, int n)
 {
   return i < 0 ? 0 : (i >= n ? n - 1 : i);
 }
 
-//------------------------------------------------------------------------------
-inline double ClampPosition(double x, int n)
+// Clamp a position to [0, n - 1]; NaN (never produced by a valid lens) goes to 0.
+inline float ClampPosition(float x, int n)
 {
-  // NaN positions (never produced by a valid lens) fall back to the first sample.
-  if (!(x > 0.0))
+  if (!(x > 0.0f))
   {
-    return 0.0;
+    return 0.0f;
   }
-  return x > n - 1 ? static_cast<double>(n - 1) : x;
+  const float hi = static_cast<float>(n - 1);
+  return x > hi ? hi : x;
 }
 
-//------------------------------------------------------------------------------
 // Catmull-Rom weights (a = -0.5), the cubic kernel of vtkImageInterpolator.
 inline void CubicWeights(double t, double w[4])
 {
@@ -53,9 +49,8 @@ inline void CubicWeights(double t, double w[4])
   w[2] = -1.5 * t3 + 2.0 * t2 + 0.5 * t;
   w[3] = 0.5 * t3 - 0.5 * t2;
 }
-
 //------------------------------------------------------------------------------
-// Reads component c of tuple t: a raw pointer for AOS arrays, the virtual API otherwise.
+// Element access: raw pointers for AOS arrays of type T, the virtual API otherwise.
 template <typename T>
 struct RawAccess
 {
@@ -75,143 +70,245 @@ struct GenericAccess
   void Set(vtkIdType t, int c, double v) const { this->Out->SetComponent(t, c, v); }
 };
 
-//------------------------------------------------------------------------------
-template <typename Access>
-void ResampleRows(const Access& a, const vtkFisheyeSliceResampler::Slice& s, const float* positions,
-  int interpolation, const vtkFisheyeSliceResampler::Slice& o, vtkIdType rowBegin, vtkIdType rowEnd)
+} // namespace
+
+// Reads the resampler's private state for the typed row functions below.
+struct vtkFisheyeSliceResamplerAccess
 {
-  const int nu = s.NumberOfU;
-  const int nv = s.NumberOfV;
-  const int nc = a.NC;
-  std::vector<double> acc(nc);
-  for (vtkIdType row = rowBegin; row < rowEnd; ++row)
+  template <typename T>
+  static RawAccess<T> Raw(const vtkFisheyeSliceResampler& r)
   {
+    return RawAccess<T>{ static_cast<const T*>(r.InPointer), static_cast<T*>(r.OutPointer),
+      r.Components };
+  }
+  static GenericAccess Generic(const vtkFisheyeSliceResampler& r)
+  {
+    return GenericAccess{ r.Input, r.Output, r.Components };
+  }
+  static const vtkFisheyeSliceResampler::Slice& In(const vtkFisheyeSliceResampler& r)
+  {
+    return r.In;
+  }
+  static const vtkFisheyeSliceResampler::Slice& Out(const vtkFisheyeSliceResampler& r)
+  {
+    return r.Out;
+  }
+};
+
+namespace
+{
+//------------------------------------------------------------------------------
+template <typename Access, int Mode>
+struct vtkFisheyeSliceResamplerRows
+{
+  static void Run(const Access& a, const vtkFisheyeSliceResampler::Slice& s,
+    const vtkFisheyeSliceResampler::Slice& o, int row, const float* positions)
+  {
+    const int nu = s.NumberOfU;
+    const int nv = s.NumberOfV;
+    const int nc = a.NC;
+    const vtkIdType outRow = o.Offset + row * o.StrideV;
     for (int col = 0; col < nu; ++col)
     {
-      const vtkIdType k = row * nu + col;
-      const double x = ClampPosition(positions[2 * k], nu);
-      const double y = ClampPosition(positions[2 * k + 1], nv);
-      const vtkIdType outTuple = o.Offset + col * o.StrideU + row * o.StrideV;
-      if (interpolation == vtkFisheyeSliceResampler::NEAREST)
+      const float x = ClampPosition(positions[2 * col], nu);
+      const float y = ClampPosition(positions[2 * col + 1], nv);
+      const vtkIdType outTuple = outRow + col * o.StrideU;
+      if (Mode == vtkFisheyeSliceResampler::NEAREST)
       {
-        const int i = ClampIndex(static_cast<int>(std::floor(x + 0.5)), nu);
-        const int j = ClampIndex(static_cast<int>(std::floor(y + 0.5)), nv);
+        const int i = ClampIndex(static_cast<int>(x + 0.5f), nu);
+        const int j = ClampIndex(static_cast<int>(y + 0.5f), nv);
         const vtkIdType t = s.Offset + i * s.StrideU + j * s.StrideV;
         for (int c = 0; c < nc; ++c)
         {
           a.Set(outTuple, c, a.Get(t, c));
         }
       }
-      else if (interpolation == vtkFisheyeSliceResampler::CUBIC)
+      else if (Mode == vtkFisheyeSliceResampler::LINEAR)
+      {
+        const int i0 = std::min(static_cast<int>(x), nu - 1);
+        const int j0 = std::min(static_cast<int>(y), nv - 1);
+        const vtkIdType di = i0 + 1 < nu ? s.StrideU : 0;
+        const vtkIdType dj = j0 + 1 < nv ? s.StrideV : 0;
+        const double fx = x - i0;
+        const double fy = y - j0;
+        const vtkIdType t00 = s.Offset + i0 * s.StrideU + j0 * s.StrideV;
+        for (int c = 0; c < nc; ++c)
+        {
+          const double v00 = a.Get(t00, c);
+          const double v10 = a.Get(t00 + di, c);
+          const double v01 = a.Get(t00 + dj, c);
+          const double v11 = a.Get(t00 + di + dj, c);
+          const double v0 = v00 + fx * (v10 - v00);
+          const double v1 = v01 + fx * (v11 - v01);
+          a.Set(outTuple, c, v0 + fy * (v1 - v0));
+        }
+      }
+      else
       {
         const int i0 = static_cast<int>(std::floor(x));
         const int j0 = static_cast<int>(std::floor(y));
         double wu[4], wv[4];
         CubicWeights(x - i0, wu);
         CubicWeights(y - j0, wv);
-        std::fill(acc.begin(), acc.end(), 0.0);
-        for (int dj = 0; dj < 4; ++dj)
+        vtkIdType ti[4], tj[4];
+        for (int d = 0; d < 4; ++d)
         {
-          const vtkIdType rowBase = s.Offset + ClampIndex(j0 - 1 + dj, nv) * s.StrideV;
-          for (int di = 0; di < 4; ++di)
+          ti[d] = ClampIndex(i0 - 1 + d, nu) * s.StrideU;
+          tj[d] = s.Offset + ClampIndex(j0 - 1 + d, nv) * s.StrideV;
+        }
+        for (int c = 0; c < nc; ++c)
+        {
+          double acc = 0.0;
+          for (int dj = 0; dj < 4; ++dj)
           {
-            const double w = wu[di] * wv[dj];
-            const vtkIdType t = rowBase + ClampIndex(i0 - 1 + di, nu) * s.StrideU;
-            for (int c = 0; c < nc; ++c)
+            double racc = 0.0;
+            for (int di = 0; di < 4; ++di)
             {
-              acc[c] += w * a.Get(t, c);
+              racc += wu[di] * a.Get(tj[dj] + ti[di], c);
             }
+            acc += wv[dj] * racc;
           }
-        }
-        for (int c = 0; c < nc; ++c)
-        {
-          a.Set(outTuple, c, acc[c]);
-        }
-      }
-      else
-      {
-        const int i0 = std::min(static_cast<int>(x), nu - 1);
-        const int j0 = std::min(static_cast<int>(y), nv - 1);
-        const int i1 = std::min(i0 + 1, nu - 1);
-        const int j1 = std::min(j0 + 1, nv - 1);
-        const double fx = x - i0;
-        const double fy = y - j0;
-        const vtkIdType t00 = s.Offset + i0 * s.StrideU + j0 * s.StrideV;
-        const vtkIdType t10 = s.Offset + i1 * s.StrideU + j0 * s.StrideV;
-        const vtkIdType t01 = s.Offset + i0 * s.StrideU + j1 * s.StrideV;
-        const vtkIdType t11 = s.Offset + i1 * s.StrideU + j1 * s.StrideV;
-        for (int c = 0; c < nc; ++c)
-        {
-          const double v0 = a.Get(t00, c) + fx * (a.Get(t10, c) - a.Get(t00, c));
-          const double v1 = a.Get(t01, c) + fx * (a.Get(t11, c) - a.Get(t01, c));
-          a.Set(outTuple, c, v0 + fy * (v1 - v0));
+          a.Set(outTuple, c, acc);
         }
       }
     }
   }
-}
+};
 
-//------------------------------------------------------------------------------
-template <typename Access>
-void ResampleParallel(const Access& a, const vtkFisheyeSliceResampler::Slice& s,
-  const float* positions, int interpolation, const vtkFisheyeSliceResampler::Slice& o,
-  int threads)
-{
-  const vtkIdType minRows = std::max<vtkIdType>(1, 16384 / std::max(1, s.NumberOfU));
-  vtkFisheyeParallel::For(0, s.NumberOfV, threads, minRows, [&](vtkIdType begin, vtkIdType end) {
-    ResampleRows(a, s, positions, interpolation, o, begin, end);
-  });
-}
-
-//------------------------------------------------------------------------------
+// The common case, one component and linear interpolation, as a tight loop the compiler can
+// keep in registers: single precision for types that float represents exactly.
 template <typename T>
-void ResampleTyped(vtkDataArray* input, const vtkFisheyeSliceResampler::Slice& s,
-  const float* positions, int interpolation, vtkDataArray* output,
-  const vtkFisheyeSliceResampler::Slice& o, int threads)
+void LinearScalarRow(const RawAccess<T>& a, const vtkFisheyeSliceResampler::Slice& s,
+  const vtkFisheyeSliceResampler::Slice& o, int row, const float* positions)
 {
-  RawAccess<T> a{ static_cast<const T*>(input->GetVoidPointer(0)),
-    static_cast<T*>(output->GetVoidPointer(0)), input->GetNumberOfComponents() };
-  ResampleParallel(a, s, positions, interpolation, o, threads);
+  using Real = typename std::conditional<(sizeof(T) <= 2 || std::is_same<T, float>::value), float,
+    double>::type;
+  const int nu = s.NumberOfU;
+  const int nv = s.NumberOfV;
+  // Cells [0, n - 2]; a single-sample axis uses cell 0 with no neighbour.
+  const int lastCellU = std::max(0, nu - 2);
+  const int lastCellV = std::max(0, nv - 2);
+  const vtkIdType su = nu > 1 ? s.StrideU : 0;
+  const vtkIdType sv = nv > 1 ? s.StrideV : 0;
+  const T* in = a.In + s.Offset;
+  T* out = a.Out + o.Offset + row * o.StrideV;
+  const float hiU = static_cast<float>(nu - 1);
+  const float hiV = static_cast<float>(nv - 1);
+  for (int col = 0; col < nu; ++col)
+  {
+    float x = positions[2 * col];
+    float y = positions[2 * col + 1];
+    x = x > 0.0f ? (x < hiU ? x : hiU) : 0.0f; // NaN -> 0
+    y = y > 0.0f ? (y < hiV ? y : hiV) : 0.0f;
+    const int i0 = std::min(static_cast<int>(x), lastCellU);
+    const int j0 = std::min(static_cast<int>(y), lastCellV);
+    const Real fx = static_cast<Real>(x - i0);
+    const Real fy = static_cast<Real>(y - j0);
+    const T* p = in + i0 * s.StrideU + j0 * s.StrideV;
+    const Real v00 = static_cast<Real>(p[0]);
+    const Real v10 = static_cast<Real>(p[su]);
+    const Real v01 = static_cast<Real>(p[sv]);
+    const Real v11 = static_cast<Real>(p[su + sv]);
+    const Real v0 = v00 + fx * (v10 - v00);
+    const Real v1 = v01 + fx * (v11 - v01);
+    const Real v = v0 + fy * (v1 - v0);
+    if (std::is_integral<T>::value)
+    {
+      out[col * o.StrideU] = static_cast<T>(std::floor(v + Real(0.5)));
+    }
+    else
+    {
+      out[col * o.StrideU] = static_cast<T>(v);
+    }
+  }
 }
-} // namespace
+
+template <typename T, int Mode>
+void TypedRow(const vtkFisheyeSliceResampler& r, int row, const float* positions)
+{
+  if (Mode == vtkFisheyeSliceResampler::LINEAR && vtkFisheyeSliceResamplerAccess::Raw<T>(r).NC == 1)
+  {
+    LinearScalarRow<T>(vtkFisheyeSliceResamplerAccess::Raw<T>(r),
+      vtkFisheyeSliceResamplerAccess::In(r), vtkFisheyeSliceResamplerAccess::Out(r), row,
+      positions);
+    return;
+  }
+  vtkFisheyeSliceResamplerRows<RawAccess<T>, Mode>::Run(vtkFisheyeSliceResamplerAccess::Raw<T>(r),
+    vtkFisheyeSliceResamplerAccess::In(r), vtkFisheyeSliceResamplerAccess::Out(r), row, positions);
+}
+
+template <typename T>
+vtkFisheyeSliceResampler::RowFunction TypedRowFunction(int mode)
+{
+  switch (mode)
+  {
+    case vtkFisheyeSliceResampler::NEAREST:
+      return &TypedRow<T, vtkFisheyeSliceResampler::NEAREST>;
+    case vtkFisheyeSliceResampler::CUBIC:
+      return &TypedRow<T, vtkFisheyeSliceResampler::CUBIC>;
+    default:
+      return &TypedRow<T, vtkFisheyeSliceResampler::LINEAR>;
+  }
+}
+}
 
 //------------------------------------------------------------------------------
-bool vtkFisheyeSliceResampler::Resample(vtkDataArray* input, const Slice& slice,
-  const float* positions, int interpolation, vtkDataArray* output, const Slice& outputSlice,
-  int threads)
+bool vtkFisheyeSliceResampler::Prepare(vtkDataArray* input, const Slice& inputSlice,
+  int interpolation, vtkDataArray* output, const Slice& outputSlice)
 {
   const auto lastTuple = [](const Slice& s) {
     return s.Offset + (s.NumberOfU - 1) * s.StrideU + (s.NumberOfV - 1) * s.StrideV;
   };
-  if (!input || !output || !positions || slice.NumberOfU <= 0 || slice.NumberOfV <= 0 ||
-    outputSlice.NumberOfU != slice.NumberOfU || outputSlice.NumberOfV != slice.NumberOfV ||
-    input->GetNumberOfComponents() != output->GetNumberOfComponents() || slice.Offset < 0 ||
-    outputSlice.Offset < 0 || lastTuple(slice) >= input->GetNumberOfTuples() ||
+  this->Typed = nullptr;
+  if (!input || !output || inputSlice.NumberOfU <= 0 || inputSlice.NumberOfV <= 0 ||
+    outputSlice.NumberOfU != inputSlice.NumberOfU ||
+    outputSlice.NumberOfV != inputSlice.NumberOfV ||
+    input->GetNumberOfComponents() != output->GetNumberOfComponents() || inputSlice.Offset < 0 ||
+    outputSlice.Offset < 0 || lastTuple(inputSlice) >= input->GetNumberOfTuples() ||
     lastTuple(outputSlice) >= output->GetNumberOfTuples())
   {
     return false;
   }
-  const int nc = input->GetNumberOfComponents();
+  this->Input = input;
+  this->Output = output;
+  this->In = inputSlice;
+  this->Out = outputSlice;
+  this->Mode = interpolation;
+  this->Components = input->GetNumberOfComponents();
   if (input->HasStandardMemoryLayout() && output->HasStandardMemoryLayout() &&
     input->GetDataType() == output->GetDataType())
   {
-    bool done = true;
+    this->InPointer = input->GetVoidPointer(0);
+    this->OutPointer = output->GetVoidPointer(0);
     switch (input->GetDataType())
     {
-      vtkTemplateMacro(ResampleTyped<VTK_TT>(
-        input, slice, positions, interpolation, output, outputSlice, threads));
+      vtkTemplateMacro(this->Typed = TypedRowFunction<VTK_TT>(interpolation));
       default:
-        done = false;
         break;
     }
-    if (done)
-    {
-      return true;
-    }
   }
-  // Other layouts (SOA, implicit, bit arrays) go through the virtual API, on one thread: their
-  // setters need not be safe for concurrent writes.
-  GenericAccess a{ input, output, nc };
-  ResampleRows(a, slice, positions, interpolation, outputSlice, 0, slice.NumberOfV);
   return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkFisheyeSliceResampler::ResampleRow(int row, const float* positions) const
+{
+  if (this->Typed)
+  {
+    this->Typed(*this, row, positions);
+    return;
+  }
+  const GenericAccess a = vtkFisheyeSliceResamplerAccess::Generic(*this);
+  switch (this->Mode)
+  {
+    case NEAREST:
+      vtkFisheyeSliceResamplerRows<GenericAccess, NEAREST>::Run(a, this->In, this->Out, row, positions);
+      break;
+    case CUBIC:
+      vtkFisheyeSliceResamplerRows<GenericAccess, CUBIC>::Run(a, this->In, this->Out, row, positions);
+      break;
+    default:
+      vtkFisheyeSliceResamplerRows<GenericAccess, LINEAR>::Run(a, this->In, this->Out, row, positions);
+      break;
+  }
 }

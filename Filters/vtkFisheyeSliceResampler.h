@@ -1,16 +1,17 @@
 /**
  * @class   vtkFisheyeSliceResampler
- * @brief   Samples one slice of a point-data array at given continuous positions.
+ * @brief   Samples one slice of a point-data array at given continuous positions, row by row.
  *
- * The slice is described by the tuple index of its first sample and the tuple strides along u
- * and v, so a slice can be read in place from a whole volume without extracting it first.
- * Positions are continuous slice-local indices (0 .. nu - 1, 0 .. nv - 1), one (i, j) pair per
- * output sample, row by row (u fastest). Positions outside the slice take the nearest edge
- * sample's value (no black seams).
+ * A slice is described by the tuple index of its first sample and the tuple strides along u
+ * and v, so a slice can be read in place from a whole volume (and written in place into one)
+ * without extracting it first. Positions are continuous slice-local indices
+ * (0 .. nu - 1, 0 .. nv - 1), one (i, j) pair per output sample of a row. Positions outside
+ * the slice take the nearest edge sample's value (no black seams).
  *
- * Any numeric type and any number of components; arrays with the standard (AOS) memory layout
- * take a typed fast path, other vtkDataArray layouts a generic one. Integer results are rounded
- * and clamped to the type's range (cubic interpolation can overshoot).
+ * Any numeric type and any number of components: arrays with the standard (AOS) memory layout
+ * take a typed path (ResampleRow() may then run on several rows at once), other vtkDataArray
+ * layouts a generic one through the virtual API (one thread only: see IsThreadSafe()). Integer
+ * results are rounded and clamped to the type's range (cubic interpolation can overshoot).
  */
 
 #ifndef vtkFisheyeSliceResampler_h
@@ -44,13 +45,36 @@ public:
   };
 
   /**
-   * Fill `outputSlice` of `output` (same number of components as `input`, same slice size) with
-   * `inputSlice` of `input` sampled at `positions` (2 floats per output sample, row by row, u
-   * fastest), on up to `threads` threads (0 = all). Returns false when the arrays or slices do
-   * not match.
+   * Set up sampling `inputSlice` of `input` into `outputSlice` of `output` (same number of
+   * components, same slice size). Returns false when the arrays or slices do not match.
    */
-  static bool Resample(vtkDataArray* input, const Slice& inputSlice, const float* positions,
-    int interpolation, vtkDataArray* output, const Slice& outputSlice, int threads = 0);
+  bool Prepare(vtkDataArray* input, const Slice& inputSlice, int interpolation,
+    vtkDataArray* output, const Slice& outputSlice);
+
+  /**
+   * Fill output row `row` from the row's positions (2 floats per sample, u fastest).
+   */
+  void ResampleRow(int row, const float* positions) const;
+
+  /**
+   * Whether ResampleRow() may run on different rows concurrently (typed AOS path).
+   */
+  bool IsThreadSafe() const { return this->Typed != nullptr; }
+
+  using RowFunction = void (*)(const vtkFisheyeSliceResampler&, int, const float*);
+
+private:
+  vtkDataArray* Input = nullptr;
+  vtkDataArray* Output = nullptr;
+  Slice In;
+  Slice Out;
+  int Mode = LINEAR;
+  int Components = 1;
+  const void* InPointer = nullptr;
+  void* OutPointer = nullptr;
+  RowFunction Typed = nullptr;
+
+  friend struct vtkFisheyeSliceResamplerAccess;
 };
 
 #endif

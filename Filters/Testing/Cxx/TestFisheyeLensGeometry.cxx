@@ -99,6 +99,19 @@ void CheckFrame(int orientation, int uAxis, int vAxis, int nAxis)
   }
   CheckNear(worst, 0.0, 1e-6 * (b[1] - b[0]), name + " max |T(source) - target|");
 
+  // Map() evaluates the spline vtkThinPlateSplineTransform solved, without it: same values.
+  double mapVsVtk = 0.0;
+  for (int k = 0; k < 500; ++k)
+  {
+    const double p3[3] = { b[0] - 5 + (b[1] - b[0] + 10) * ((k * 37) % 101) / 100.0,
+      b[2] - 5 + (b[3] - b[2] + 10) * ((k * 53) % 97) / 96.0, 0.0 };
+    double q3[3], p2[2];
+    mapping.GetTransform()->TransformPoint(p3, q3);
+    mapping.Map(p3[0], p3[1], p2);
+    mapVsVtk = std::max({ mapVsVtk, std::abs(p2[0] - q3[0]), std::abs(p2[1] - q3[1]) });
+  }
+  CheckNear(mapVsVtk, 0.0, 1e-9 * (b[1] - b[0]), name + " Map() == vtkThinPlateSplineTransform");
+
   // Magnification: the lens centre stays put (up to the spline's slight asymmetry: the border
   // landmarks are not symmetric about an off-centre lens); a point at R / 4 maps inwards.
   double c[2], q[2];

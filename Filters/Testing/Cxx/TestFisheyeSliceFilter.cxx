@@ -293,7 +293,7 @@ void TestAgainstResliceReference()
     lens.Interpolation = interpolation;
     auto out = Run(image, lens);
 
-    // Within what a 0.05 px displacement error allows for this image's local gradient.
+    // Within what a 0.05 px displacement error allows for the image's local steepness.
     int compared = 0, bad = 0;
     double worst = 0.0;
     for (int j = 2; j < 118; ++j)
@@ -305,9 +305,21 @@ void TestAgainstResliceReference()
         {
           continue;
         }
-        const double gi = 0.5 * std::abs(Value(image, i + 1, j, 0) - Value(image, i - 1, j, 0));
-        const double gj = 0.5 * std::abs(Value(image, i, j + 1, 0) - Value(image, i, j - 1, 0));
-        const double tolerance = 0.05 * 2.5 * (gi + gj) + 0.5;
+        // The steepest pixel step around where the reference samples the input.
+        double world[3] = { origin[0] + i * spacing[0], origin[1] + j * spacing[1], 0.0 };
+        tps->TransformPoint(world, world);
+        const int si = static_cast<int>(std::floor((world[0] - origin[0]) / spacing[0]));
+        const int sj = static_cast<int>(std::floor((world[1] - origin[1]) / spacing[1]));
+        double g = 0.0;
+        for (int b = std::max(0, sj - 1); b <= std::min(118, sj + 2); ++b)
+        {
+          for (int a = std::max(0, si - 1); a <= std::min(148, si + 2); ++a)
+          {
+            g = std::max({ g, std::abs(Value(image, a + 1, b, 0) - Value(image, a, b, 0)),
+              std::abs(Value(image, a, b + 1, 0) - Value(image, a, b, 0)) });
+          }
+        }
+        const double tolerance = 0.05 * std::sqrt(2.0) * g + 0.5;
         const double d = std::abs(Value(out, i, j, 0) - r);
         worst = std::max(worst, d);
         ++compared;

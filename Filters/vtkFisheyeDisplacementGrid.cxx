@@ -1,0 +1,269 @@
+#include "vtkFisheyeDisplacementGrid.h"
+
+#include "vtkFisheyeLensLandmarks.h"
+#include "vtkFisheyeParallel.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace
+{
+// Catmull-Rom weights (a = -0.5) of the four nodes around a point at phase t in [0, 1).
+void CatmullRom(double t, float w[4])
+{
+  const double t2 = t * t;
+  const double t3 = t2 * t;
+  w[0] = static_cast<float>(-0.5 * t3 + t2 - 0.5 * t);
+  w[1] = static_cast<float>(1.5 * t3 - 2.5 * t2 + 1.0);
+  w[2] = static_cast<float>(-1.5 * t3 + 2.0 * t2 + 0.5 * t);
+  w[3] = static_cast<float>(0.5 * t3 - 0.5 * t2);
+}
+}
+
+//------------------------------------------------------------------------------
+void vtkFisheyeDisplacementGrid::Build(const Mapping& mapping, const vtkFisheyeSliceFrame& frame,
+  double centerU, double centerV, double radius, const std::vector<Singularity>& singularities,
+  int threads)
+{
+  this->Frame = frame;
+  this->NumberOfU = frame.GetNumberOfU();
+  this->NumberOfV = frame.GetNumberOfV();
+
+  const int* local = frame.GetLocalExtent();
+  const double ci = frame.UToIndex(centerU) - local[0];
+  const double cj = frame.VToIndex(centerV) - local[2];
+  const double px = frame.GetPixelSize();
+  // (step, reach): the whole slice every 32 px, then R + 400 px every 16, R + 100 px every 4.
+  const struct
+  {
+    int Step;
+    double Reach;
+  } levels[3] = { { 32, INFINITY }, { 16, radius + 400.0 * px }, { 4, radius + 100.0 * px } };
+  this->Levels.clear();
+  for (const auto& l : levels)
+  {
+    Level level;
+    this->BuildLevel(level, l.Step, l.Reach, ci, cj, mapping, threads);
+    if (level.PixelEnd[0] > level.Pixel0[0] && level.PixelEnd[1] > level.Pixel0[1])
+    {
+      this->Levels.push_back(std::move(level));
+    }
+  }
+  this->BuildExact(mapping, singularities, threads);
+}
+
+//------------------------------------------------------------------------------
+void vtkFisheyeDisplacementGrid::BuildExact(
+  const Mapping& mapping, const std::vector<Singularity>& singularities, int threads)
+{
+  const vtkFisheyeSliceFrame& frame = this->Frame;
+  const int* local = frame.GetLocalExtent();
+  this->Exact.assign(this->NumberOfV, std::vector<ExactPixel>());
+  const double px = frame.GetPixelSize();
+
+  // The pixels within each singularity's disc, once each.
+  for (const Singularity& s : singularities)
+  {
+    const double ci = frame.UToIndex(s.U) - local[0];
+    const double cj = frame.VToIndex(s.V) - local[2];
+    const double ru = s.RadiusPixels * px / std::abs(frame.GetSpacingU());
+    const double rv = s.RadiusPixels * px / std::abs(frame.GetSpacingV());
+    const int j0 = std::max(0, static_cast<int>(std::ceil(cj - rv)));
+    const int j1 = std::min(this->NumberOfV - 1, static_cast<int>(std::floor(cj + rv)));
+    const int i0 = std::max(0, static_cast<int>(std::ceil(ci - ru)));
+    const int i1 = std::min(this->NumberOfU - 1, static_cast<int>(std::floor(ci + ru)));
+    for (int j = j0; j <= j1; ++j)
+    {
+      for (int i = i0; i <= i1; ++i)
+      {
+        const double du = (i - ci) / ru;
+        const double dv = (j - cj) / rv;
+        if (du * du + dv * dv <= 1.0)
+        {
+          this->Exact[j].push_back(ExactPixel{ i, { 0.0f, 0.0f } });
+        }
+      }
+    }
+  }
+  for (std::vector<ExactPixel>& row : this->Exact)
+  {
+    std::sort(row.begin(), row.end(),
+      [](const ExactPixel& a, const ExactPixel& b) { return a.Column < b.Column; });
+    row.erase(std::unique(row.begin(), row.end(),
+                [](const ExactPixel& a, const ExactPixel& b) { return a.Column == b.Column; }),
+      row.end());
+  }
+  std::vector<std::pair<int, ExactPixel*>> pixels;
+  for (int j = 0; j < this->NumberOfV; ++j)
+  {
+    for (ExactPixel& e : this->Exact[j])
+    {
+      pixels.emplace_back(j, &e);
+    }
+  }
+  this->NumberOfExact = static_cast<long long>(pixels.size());
+
+  vtkFisheyeParallel::For(0, static_cast<vtkIdType>(pixels.size()), threads, 256,
+    [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType k = begin; k < end; ++k)
+      {
+        const int j = pixels[k].first;
+        ExactPixel& e = *pixels[k].second;
+        double out[2];
+        mapping(frame.IndexToU(local[0] + e.Column), frame.IndexToV(local[2] + j), out);
+        e.Position[0] = static_cast<float>(frame.UToIndex(out[0]) - local[0]);
+        e.Position[1] = static_cast<float>(frame.VToIndex(out[1]) - local[2]);
+      }
+    });
+}
+
+//------------------------------------------------------------------------------
+std::vector<vtkFisheyeDisplacementGrid::Singularity>
+vtkFisheyeDisplacementGrid::ThinPlateSplineSingularities(const vtkFisheyeLensLandmarks& landmarks)
+{
+  // Ring landmarks: 5 px; border landmarks (which can carry large weights when the lens covers
+  // them): 12 px. Measured by TestFisheyeDisplacementGrid.
+  std::vector<Singularity> singularities;
+  for (int i = 0; i < vtkFisheyeLensLandmarks::NumberOfLandmarks; ++i)
+  {
+    const double* s = landmarks.GetSource(i);
+    singularities.push_back(Singularity{ s[0], s[1], i < 8 ? 12.0 : 5.0 });
+  }
+  return singularities;
+}
+
+//------------------------------------------------------------------------------
+void vtkFisheyeDisplacementGrid::BuildLevel(Level& level, int step, double reach, double ci,
+  double cj, const Mapping& mapping, int threads)
+{
+  // The square around (ci, cj) that holds the disc of radius `reach`, clipped to the slice.
+  const auto clampPixel = [](double x, int n) {
+    return static_cast<int>(std::max(0.0, std::min(static_cast<double>(n), x)));
+  };
+  const double hu = reach / std::abs(this->Frame.GetSpacingU());
+  const double hv = reach / std::abs(this->Frame.GetSpacingV());
+  if (std::isinf(reach))
+  {
+    level.PixelEnd[0] = this->NumberOfU;
+    level.PixelEnd[1] = this->NumberOfV;
+  }
+  else if (std::isfinite(ci) && std::isfinite(cj) && std::isfinite(reach))
+  {
+    level.Pixel0[0] = clampPixel(std::floor(ci - hu), this->NumberOfU);
+    level.Pixel0[1] = clampPixel(std::floor(cj - hv), this->NumberOfV);
+    level.PixelEnd[0] = clampPixel(std::ceil(ci + hu) + 1, this->NumberOfU);
+    level.PixelEnd[1] = clampPixel(std::ceil(cj + hv) + 1, this->NumberOfV);
+  }
+  if (level.PixelEnd[0] <= level.Pixel0[0] || level.PixelEnd[1] <= level.Pixel0[1])
+  {
+    return;
+  }
+
+  // Steps in px (the smaller spacing): fewer index steps along a coarser axis.
+  const double spacing[2] = { std::abs(this->Frame.GetSpacingU()),
+    std::abs(this->Frame.GetSpacingV()) };
+  for (int a = 0; a < 2; ++a)
+  {
+    level.Step[a] = std::max(1, static_cast<int>(step * this->Frame.GetPixelSize() / spacing[a]));
+    const int cells = (level.PixelEnd[a] - 1 - level.Pixel0[a]) / level.Step[a] + 1;
+    level.Nodes[a] = std::max(1, cells) + 3;
+    level.Weights[a].resize(4 * static_cast<size_t>(level.Step[a]));
+    for (int k = 0; k < level.Step[a]; ++k)
+    {
+      CatmullRom(static_cast<double>(k) / level.Step[a], level.Weights[a].data() + 4 * k);
+    }
+  }
+  level.Displacement.resize(2 * static_cast<size_t>(level.Nodes[0]) * level.Nodes[1]);
+
+  const int* local = this->Frame.GetLocalExtent();
+  const vtkFisheyeSliceFrame& frame = this->Frame;
+  vtkFisheyeParallel::For(0, level.Nodes[1], threads, 8, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType nj = begin; nj < end; ++nj)
+    {
+      const double pj = level.Pixel0[1] + (static_cast<double>(nj) - 1.0) * level.Step[1];
+      const double v = frame.IndexToV(local[2] + pj);
+      float* d = level.Displacement.data() + 2 * nj * level.Nodes[0];
+      for (int ni = 0; ni < level.Nodes[0]; ++ni)
+      {
+        const double pi = level.Pixel0[0] + (ni - 1.0) * level.Step[0];
+        double out[2];
+        mapping(frame.IndexToU(local[0] + pi), v, out);
+        d[2 * ni] = static_cast<float>(frame.UToIndex(out[0]) - local[0] - pi);
+        d[2 * ni + 1] = static_cast<float>(frame.VToIndex(out[1]) - local[2] - pj);
+      }
+    }
+  });
+}
+
+//------------------------------------------------------------------------------
+void vtkFisheyeDisplacementGrid::InterpolateRow(
+  const Level& level, int row, int first, int last, float* positions) const
+{
+  const int stepU = level.Step[0];
+  const int stepV = level.Step[1];
+  const int nodesU = level.Nodes[0];
+  const int rj = row - level.Pixel0[1];
+  const int cellV = rj / stepV;
+  const float* wv = level.Weights[1].data() + 4 * (rj % stepV);
+
+  // Interpolate along v once for the whole row of nodes.
+  thread_local std::vector<float> nodeRow;
+  nodeRow.resize(2 * static_cast<size_t>(nodesU));
+  const float* r0 = level.Displacement.data() + 2 * static_cast<size_t>(cellV) * nodesU;
+  const float* r1 = r0 + 2 * nodesU;
+  const float* r2 = r1 + 2 * nodesU;
+  const float* r3 = r2 + 2 * nodesU;
+  for (int n = 0; n < 2 * nodesU; ++n)
+  {
+    nodeRow[n] = wv[0] * r0[n] + wv[1] * r1[n] + wv[2] * r2[n] + wv[3] * r3[n];
+  }
+
+  // Then along u, cell by cell, with the tabulated weights of each phase.
+  const float rowF = static_cast<float>(row);
+  const float* nr = nodeRow.data();
+  int p = first;
+  while (p < last)
+  {
+    const int q = p - level.Pixel0[0];
+    const int cell = q / stepU;
+    const int phaseEnd = std::min(stepU, q % stepU + (last - p));
+    const float* n0 = nr + 2 * cell;
+    for (int k = q % stepU; k < phaseEnd; ++k, ++p)
+    {
+      const float* w = level.Weights[0].data() + 4 * k;
+      const float du = w[0] * n0[0] + w[1] * n0[2] + w[2] * n0[4] + w[3] * n0[6];
+      const float dv = w[0] * n0[1] + w[1] * n0[3] + w[2] * n0[5] + w[3] * n0[7];
+      positions[2 * p] = static_cast<float>(p) + du;
+      positions[2 * p + 1] = rowF + dv;
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkFisheyeDisplacementGrid::ComputeRow(int row, float* positions) const
+{
+  // Coarsest over the row, then each finer level over its span of it.
+  for (const Level& level : this->Levels)
+  {
+    if (row >= level.Pixel0[1] && row < level.PixelEnd[1])
+    {
+      this->InterpolateRow(level, row, level.Pixel0[0], level.PixelEnd[0], positions);
+    }
+  }
+  for (const ExactPixel& e : this->Exact[row])
+  {
+    positions[2 * e.Column] = e.Position[0];
+    positions[2 * e.Column + 1] = e.Position[1];
+  }
+}
+
+//------------------------------------------------------------------------------
+long long vtkFisheyeDisplacementGrid::GetNumberOfNodes() const
+{
+  long long n = this->NumberOfExact;
+  for (const Level& level : this->Levels)
+  {
+    n += static_cast<long long>(level.Nodes[0]) * level.Nodes[1];
+  }
+  return n;
+}
