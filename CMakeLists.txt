@@ -37,6 +37,7 @@ paraview_plugin_build(
 
 # The CT-like phantom generator (sample data for the main job and the tests).
 add_subdirectory(Testing/Phantom)
+add_subdirectory(Testing/Benchmarks)
 
 if (BUILD_TESTING)
   add_subdirectory(Filters/Testing)
