@@ -89,6 +89,15 @@ vtkFisheyeSliceResampler::Slice MakeSlice(const int e[6], const vtkFisheyeSliceF
   s.NumberOfV = e[2 * frame.GetVAxis() + 1] - e[2 * frame.GetVAxis()] + 1;
   return s;
 }
+// The unwarped output: shallow when the input holds exactly the output's extent, else cropped.
+void PassThrough(vtkImageData* input, const int outExt[6], vtkImageData* output)
+{
+  output->ShallowCopy(input);
+  if (!std::equal(outExt, outExt + 6, input->GetExtent()))
+  {
+    output->Crop(outExt);
+  }
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -366,12 +375,7 @@ int vtkFisheyeSliceFilter::RequestData(
 
   if (!warp)
   {
-    // Pass-through: shallow when the input holds exactly the output, else the output's extent.
-    output->ShallowCopy(input);
-    if (!std::equal(ext, ext + 6, outExt))
-    {
-      output->Crop(outExt);
-    }
+    PassThrough(input, outExt, output);
     return 1;
   }
 
@@ -396,11 +400,7 @@ int vtkFisheyeSliceFilter::RequestData(
     vtkErrorMacro("The lens landmarks for Center (" << cu << ", " << cv << ") and Radius " << radius
                                                    << " give a singular spline; the slice is passed"
                                                       " through without the lens.");
-    output->ShallowCopy(input);
-    if (!std::equal(ext, ext + 6, outExt))
-    {
-      output->Crop(outExt);
-    }
+    PassThrough(input, outExt, output);
     return 1;
   }
   vtkFisheyeDisplacementGrid grid;
