@@ -1,0 +1,18 @@
+"""ParaView GUI start-up script of the main job (scripts/run-fisheye.sh):
+    FISHEYE_PLUGIN=.../FisheyeLens.so FISHEYE_DATA=data/pores-phantom.mhd PYTHONPATH=scripts \
+        paraview --script=scripts/fisheye_gui.py
+Builds the sample scene of fisheye_scene.py (the module the headless path uses too) in the
+GUI's render view. FISHEYE_LENS=0 starts with the lens off."""
+import os
+
+from paraview import simple
+
+import fisheye_scene
+
+view = simple.GetActiveViewOrCreate("RenderView")
+fisheye_scene.build_scene(os.environ["FISHEYE_DATA"], os.environ["FISHEYE_PLUGIN"], view=view,
+                          lens_enabled=os.environ.get("FISHEYE_LENS", "1") != "0",
+                          view_size=None)
+shot = os.environ.get("FISHEYE_GUI_SCREENSHOT")
+if shot:  # for checking the GUI path headless
+    simple.SaveScreenshot(shot, view)
