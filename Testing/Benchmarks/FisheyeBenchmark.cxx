@@ -857,7 +857,6 @@ Stats TimeThesis(const Options& o, vtkImageData* image, const Lens& lens, int th
   vtkNew<vtkImageReslice> reslice;
   reslice->SetInputData(image);
   reslice->SetInterpolationModeToLinear();
-  reslice->SetResliceTransform(mapping.GetTransform());
   SetThesisThreading(reslice, mode, threads);
   const int components = image->GetNumberOfScalarComponents();
   const int errorsBefore = Messages->Errors;
@@ -872,6 +871,9 @@ Stats TimeThesis(const Options& o, vtkImageData* image, const Lens& lens, int th
     const Clock::time_point start = Clock::now();
     landmarks.Compute(frame, c[0], c[1], lens.Radius(), lens.InnerRadius());
     mapping.SetLandmarks(landmarks);
+    // GetTransform() after every SetLandmarks(): the mapping may hand out a new (re-solved)
+    // vtkThinPlateSplineTransform per lens change rather than update the same one.
+    reslice->SetResliceTransform(mapping.GetTransform());
     reslice->Modified();
     reslice->Update();
     const double ms = MsSince(start);
@@ -1054,9 +1056,10 @@ struct Accuracy
   std::int64_t Far = 0;     // pixels at > 2R from the centre
   double MaxDispExact = 0; // anywhere (sanity: the lens does something)
   double FilterMs = NAN;
-  // Self-check of the reference: the thesis reslice of the same ramp samples exactly at the
-  // TPS positions, so max |reslice - Map| must be ~0 (run for sizes <= ReferenceCheckMaxSize).
-  double ReferenceCheck = NAN;
+  // The thesis method's own spline: max and mean |vtkThinPlateSplineTransform - Map| over the
+  // compared pixels (the thesis' vtkImageReslice samples at the former).
+  double ThesisMaxDeviation = NAN;
+  double ThesisMeanDeviation = NAN;
   bool Ok = false;
 };
 
@@ -1065,8 +1068,6 @@ struct Accuracy
  * compares its sampled positions with the exact TPS positions (Map per pixel). When `interior`
  * is given, it is filled with 1 where the exact position lies at least 1 px inside the slice.
  */
-constexpr int ReferenceCheckMaxSize = 1024;
-
 Accuracy MeasureAccuracy(const Options& o, vtkImageData* ramp, const Lens& lens, double ci,
   double cj, const std::string& where, std::vector<unsigned char>* interior)
 {
@@ -1114,22 +1115,9 @@ Accuracy MeasureAccuracy(const Options& o, vtkImageData* ramp, const Lens& lens,
   vtkFisheyeThinPlateSplineMapping mapping;
   mapping.SetLandmarks(landmarks);
 
-  // Reference self-check: the thesis method on the same ramp (cap lifted, all threads).
-  vtkNew<vtkImageReslice> reslice;
-  const double* rp = nullptr;
-  if (n <= ReferenceCheckMaxSize)
-  {
-    reslice->SetInputData(ramp);
-    reslice->SetInterpolationModeToLinear();
-    reslice->SetResliceTransform(mapping.GetTransform());
-    SetThesisThreading(reslice, ResliceThreading::MultiThreader, 0);
-    reslice->Update();
-    if (CheckSliceOutput(reslice->GetOutput(), n, 2, what + " (thesis reslice of the ramp)"))
-    {
-      vtkDoubleArray* r = vtkDoubleArray::SafeDownCast(reslice->GetOutput()->GetPointData()->GetScalars());
-      rp = r ? r->GetPointer(0) : nullptr;
-    }
-  }
+  // The thesis method's spline, as its vtkImageReslice evaluates it (solved once, read-only).
+  vtkThinPlateSplineTransform* thesisTps = mapping.GetTransform();
+  thesisTps->Update();
 
   if (interior)
   {
@@ -1139,7 +1127,8 @@ Accuracy MeasureAccuracy(const Options& o, vtkImageData* ramp, const Lens& lens,
   struct Partial
   {
     std::int64_t Pixels = 0, Excluded = 0, OutsideR = 0, MovedExact = 0, MovedFilter = 0, Far = 0;
-    double Max = -1, Sum = 0, FarExact = 0, FarFilter = 0, DispExact = 0, Reference = 0;
+    double Max = -1, Sum = 0, FarExact = 0, FarFilter = 0, DispExact = 0, Thesis = 0,
+           ThesisSum = 0;
     int MaxI = -1, MaxJ = -1;
   };
   std::vector<Partial> parts(threads);
@@ -1187,9 +1176,13 @@ Accuracy MeasureAccuracy(const Options& o, vtkImageData* ramp, const Lens& lens,
           p.MovedExact += dExact > 0.05;
           p.MovedFilter += dFilter > 0.05;
         }
-        if (rp)
         {
-          p.Reference = std::max(p.Reference, std::hypot(rp[2 * id] - ei, rp[2 * id + 1] - ej));
+          const double world[3] = { frame.IndexToU(i), v, 0.0 };
+          double tw[3];
+          thesisTps->InternalTransformPoint(world, tw);
+          const double dev = std::hypot(frame.UToIndex(tw[0]) - ei, frame.VToIndex(tw[1]) - ej);
+          p.Thesis = std::max(p.Thesis, dev);
+          p.ThesisSum += dev;
         }
         if (dc > 2.0 * r)
         {
@@ -1200,7 +1193,7 @@ Accuracy MeasureAccuracy(const Options& o, vtkImageData* ramp, const Lens& lens,
       }
     }
   });
-  double sum = 0, reference = 0;
+  double sum = 0, thesisMax = 0, thesisSum = 0;
   acc.MaxError = -1;
   for (const Partial& p : parts)
   {
@@ -1213,7 +1206,8 @@ Accuracy MeasureAccuracy(const Options& o, vtkImageData* ramp, const Lens& lens,
     acc.MaxDispFarFilter = std::max(acc.MaxDispFarFilter, p.FarFilter);
     acc.MaxDispExact = std::max(acc.MaxDispExact, p.DispExact);
     acc.Far += p.Far;
-    reference = std::max(reference, p.Reference);
+    thesisMax = std::max(thesisMax, p.Thesis);
+    thesisSum += p.ThesisSum;
     sum += p.Sum;
     if (p.Max > acc.MaxError)
     {
@@ -1224,15 +1218,8 @@ Accuracy MeasureAccuracy(const Options& o, vtkImageData* ramp, const Lens& lens,
   }
   acc.MeanError = acc.Pixels ? sum / acc.Pixels : NAN;
   acc.Ok = true;
-  if (rp)
-  {
-    acc.ReferenceCheck = reference;
-    if (!(reference <= 1e-3))
-    {
-      Fail(what + ": the exact TPS reference (Map) and the thesis reslice of the ramp differ by " +
-        std::to_string(reference) + " px: the measurement itself is wrong");
-    }
-  }
+  acc.ThesisMaxDeviation = thesisMax;
+  acc.ThesisMeanDeviation = acc.Pixels ? thesisSum / acc.Pixels : NAN;
   // Sanity only (the 0.05 px target is reported, not asserted): the filter's positions follow
   // the TPS on average, and the lens does something.
   if (acc.Pixels == 0 || !std::isfinite(acc.MaxError) || !(acc.MeanError <= 0.5))
@@ -1776,13 +1763,15 @@ int main(int argc, char* argv[])
           "units);\n"
           "  excluded = pixels whose exact position is outside the slice (the filter clamps "
           "there);\n"
-          "  ref check = max |thesis reslice of the same ramp - Map| over the compared pixels (the "
-          "reference itself; run up to "
-       << SizeLabel(ReferenceCheckMaxSize) << ", '-' above)\n";
+          "  thesis TPS = max and mean |vtkThinPlateSplineTransform (the thesis method's spline, "
+          "GetTransform()) - Map| in px over the same pixels:\n"
+          "  how far the thesis method's own VTK solve is from the exact spline through the same "
+          "32 landmarks\n";
     const std::string head = Pad("size", 10, true) + Pad("lens", 11, true) +
       Pad("centre (i,j) px", 18, true) + Pad("compared", 10) + Pad("excluded", 10) +
       Pad("max err px", 12) + Pad("mean err px", 13) + Pad("max at (i,j)", 15) +
-      Pad("<= 0.05 px", 12) + Pad("filter ms", 11) + Pad("ref check px", 14);
+      Pad("<= 0.05 px", 12) + Pad("filter ms", 11) + Pad("thesis TPS max", 16) +
+      Pad("mean", 10);
     os << head << "\n" << std::string(head.size(), '-') << "\n";
     for (int n : o.Sizes)
     {
@@ -1794,7 +1783,8 @@ int main(int argc, char* argv[])
            << Pad(Fmt("%.5f", a.MaxError), 12) << Pad(Fmt("%.2e", a.MeanError), 13)
            << Pad("(" + std::to_string(a.MaxI) + "," + std::to_string(a.MaxJ) + ")", 15)
            << Pad(a.Ok ? (a.MaxError <= 0.05 ? "yes" : "NO") : "-", 12) << Pad(Ms(a.FilterMs), 11)
-           << Pad(Fmt("%.1e", a.ReferenceCheck), 14) << "\n";
+           << Pad(Fmt("%.5f", a.ThesisMaxDeviation), 16) << Pad(Fmt("%.2e", a.ThesisMeanDeviation), 10)
+           << "\n";
       }
     }
     os << "\n";
@@ -1817,6 +1807,8 @@ int main(int argc, char* argv[])
          << Pad("[" + Fmt("%.0f", d.RangeMin) + ", " + Fmt("%.0f", d.RangeMax) + "]", 20)
          << Pad(Fmt("%.2e", d.Max / (d.RangeMax - d.RangeMin)), 11) << "\n";
     }
+    os << "  (both the filter's approximation and the thesis TPS' own deviation from the exact "
+          "spline (table above) contribute; the pattern's pores change by up to ~8000 per px)\n";
     os << "\n";
   }
 
