@@ -10,9 +10,13 @@ from paraview import simple
 import fisheye_scene
 
 view = simple.GetActiveViewOrCreate("RenderView")
-fisheye_scene.build_scene(os.environ["FISHEYE_DATA"], os.environ["FISHEYE_PLUGIN"], view=view,
-                          lens_enabled=os.environ.get("FISHEYE_LENS", "1") != "0",
-                          view_size=None)
+scene = fisheye_scene.build_scene(os.environ["FISHEYE_DATA"], os.environ["FISHEYE_PLUGIN"],
+                                  view=view,
+                                  lens_enabled=os.environ.get("FISHEYE_LENS", "1") != "0",
+                                  view_size=None)
+info = scene["lens"].GetDataInformation()
+print("fisheye_gui: scene ready: FisheyeSliceFilter output extent %s, %d points, Radius %g"
+      % (list(info.GetExtent()), info.GetNumberOfPoints(), scene["radius"]))
 shot = os.environ.get("FISHEYE_GUI_SCREENSHOT")
 if shot:  # for checking the GUI path headless
     simple.SaveScreenshot(shot, view)

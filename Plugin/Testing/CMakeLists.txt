@@ -6,8 +6,9 @@
 #   Plugin.Python.PoreMagnification.Small|Full    pore area factor vs an independent numpy TPS
 #   Plugin.Python.Rendering                       view vs Data/Baseline/TestFisheyeRendering.png
 #   Plugin.XMLDocumentation                       every property documented, pvpython names
+#   Plugin.MainJob.Headless / Plugin.GUI.MainJobScene   the main job's scene, pvpython and GUI
 #
-# The rendering test needs an X display: scripts/test.sh runs ctest under xvfb-run.
+# The rendering and GUI tests need an X display: scripts/test.sh runs ctest under xvfb-run.
 
 set(_fisheye_py "${CMAKE_CURRENT_SOURCE_DIR}/Python")
 set(_fisheye_data "${CMAKE_CURRENT_BINARY_DIR}/Data")
@@ -64,3 +65,27 @@ add_test(NAME Plugin.XMLDocumentation
     "${PROJECT_SOURCE_DIR}/Plugin/FisheyeLens.xml")
 set_tests_properties(Plugin.XMLDocumentation PROPERTIES
   LABELS "FisheyeLens;Plugin" FAIL_REGULAR_EXPRESSION "FAIL:|Traceback")
+
+# The main job's scene (scripts/fisheye_scene.py), on the small phantom: headless as
+# run-fisheye.sh renders it without a display, and in the ParaView GUI with the plugin on
+# PV_PLUGIN_PATH (the start-up script must run without a Python error and build the scene).
+add_test(NAME Plugin.MainJob.Headless
+  COMMAND "${_fisheye_pvpython}" --dr "${PROJECT_SOURCE_DIR}/scripts/fisheye_scene.py"
+    --plugin "${_fisheye_plugin}" --data "${_fisheye_small}"
+    --png "${_fisheye_temp}/MainJobHeadless.png" --size 600 500)
+set_tests_properties(Plugin.MainJob.Headless PROPERTIES
+  FIXTURES_REQUIRED FisheyePhantomSmall LABELS "FisheyeLens;Plugin;Rendering" TIMEOUT 300
+  PASS_REGULAR_EXPRESSION "MainJobHeadless\\.png" FAIL_REGULAR_EXPRESSION "Traceback|ERR\\|")
+
+add_test(NAME Plugin.GUI.MainJobScene
+  COMMAND "${CMAKE_COMMAND}" -E env
+    "PV_PLUGIN_PATH=$<TARGET_FILE_DIR:FisheyeLens>"
+    "PYTHONPATH=${PROJECT_SOURCE_DIR}/scripts"
+    "FISHEYE_PLUGIN=${_fisheye_plugin}" "FISHEYE_DATA=${_fisheye_small}"
+    "$<TARGET_FILE:ParaView::paraview>" --dr
+      "--script=${PROJECT_SOURCE_DIR}/scripts/fisheye_gui.py"
+      "--test-script=${CMAKE_CURRENT_SOURCE_DIR}/XML/NoEvents.xml" --exit)
+set_tests_properties(Plugin.GUI.MainJobScene PROPERTIES
+  FIXTURES_REQUIRED FisheyePhantomSmall LABELS "FisheyeLens;Plugin;GUI" TIMEOUT 300
+  PASS_REGULAR_EXPRESSION "fisheye_gui: scene ready: FisheyeSliceFilter output extent \\[0, 199, 14, 14, 0, 199\\], 40000 points"
+  FAIL_REGULAR_EXPRESSION "Traceback|ERR\\|")
