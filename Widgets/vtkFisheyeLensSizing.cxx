@@ -1,0 +1,174 @@
+#include "vtkFisheyeLensSizing.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+namespace
+{
+// A value within this many pixels of a whole pixel is that whole pixel.
+constexpr double SnapTolerancePixels = 1e-6;
+
+double Snap(double pixels)
+{
+  const double whole = std::round(pixels);
+  return std::abs(pixels - whole) < SnapTolerancePixels ? whole : pixels;
+}
+
+double ClampRadiusPixels(double r)
+{
+  return std::min(std::max(r, vtkFisheyeLensSizing::MinimumRadiusPixels),
+    vtkFisheyeLensSizing::MaximumRadiusPixels);
+}
+
+void InnerRadiusRangePixels(double r, double& low, double& high)
+{
+  r = ClampRadiusPixels(r);
+  low = std::max(vtkFisheyeLensSizing::MinimumInnerRadiusPixels,
+    r - vtkFisheyeLensSizing::MaximumStrengthPixels);
+  high = r;
+}
+
+double ClampInnerRadiusPixels(double r, double ri)
+{
+  double low, high;
+  InnerRadiusRangePixels(r, low, high);
+  return std::min(std::max(ri, low), high);
+}
+
+bool Is(const char* keySym, const char* name)
+{
+  return keySym && std::strcmp(keySym, name) == 0;
+}
+}
+
+//------------------------------------------------------------------------------
+vtkFisheyeLensSizing::vtkFisheyeLensSizing(double pixelSize, double radius, double innerRadius)
+{
+  this->SetPixelSize(pixelSize);
+  this->SetRadii(radius, innerRadius);
+}
+
+//------------------------------------------------------------------------------
+void vtkFisheyeLensSizing::SetPixelSize(double pixelSize)
+{
+  if (pixelSize > 0.0 && std::isfinite(pixelSize))
+  {
+    this->PixelSize = pixelSize;
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkFisheyeLensSizing::SetRadii(double radius, double innerRadius)
+{
+  const double px = this->PixelSize;
+  const double r = ClampRadiusPixels(Snap(radius / px));
+  const double ri = ClampInnerRadiusPixels(r, Snap(innerRadius / px));
+  this->Radius = r * px;
+  this->InnerRadius = ri * px;
+}
+
+//------------------------------------------------------------------------------
+bool vtkFisheyeLensSizing::Apply(Action action)
+{
+  const double px = this->PixelSize;
+  const double r = Snap(this->Radius / px);
+  const double ri = Snap(this->InnerRadius / px);
+  double newR = r;
+  double newRi = ri;
+  switch (action)
+  {
+    case IncreaseRadius:
+    case DecreaseRadius:
+      newR = ClampRadiusPixels(action == IncreaseRadius ? NextRadiusUp(r) : NextRadiusDown(r));
+      newRi = ClampInnerRadiusPixels(newR, Snap(ri + (newR - r)));
+      break;
+    case IncreaseMagnification:
+      newRi = ClampInnerRadiusPixels(r, NextInnerRadiusDown(ri));
+      break;
+    case DecreaseMagnification:
+      newRi = ClampInnerRadiusPixels(r, NextInnerRadiusUp(ri));
+      break;
+    case NoAction:
+    default:
+      return false;
+  }
+  if (newR == r && newRi == ri)
+  {
+    return false;
+  }
+  this->Radius = newR * px;
+  this->InnerRadius = newRi * px;
+  return true;
+}
+
+//------------------------------------------------------------------------------
+vtkFisheyeLensSizing::Action vtkFisheyeLensSizing::GetKeyAction(
+  const char* keySym, int keyCode, bool control, bool shift)
+{
+  bool plus = Is(keySym, "plus") || Is(keySym, "KP_Add") || (shift && Is(keySym, "equal"));
+  bool minus = Is(keySym, "minus") || Is(keySym, "KP_Subtract");
+  if (!plus && !minus && !Is(keySym, "equal"))
+  {
+    plus = keyCode == '+' || (shift && keyCode == '=');
+    minus = keyCode == '-';
+  }
+  if (plus)
+  {
+    return control ? IncreaseMagnification : IncreaseRadius;
+  }
+  if (minus)
+  {
+    return control ? DecreaseMagnification : DecreaseRadius;
+  }
+  return NoAction;
+}
+
+//------------------------------------------------------------------------------
+double vtkFisheyeLensSizing::ClampRadius(double pixelSize, double radius)
+{
+  return ClampRadiusPixels(Snap(radius / pixelSize)) * pixelSize;
+}
+
+//------------------------------------------------------------------------------
+double vtkFisheyeLensSizing::ClampInnerRadius(double pixelSize, double radius, double innerRadius)
+{
+  return ClampInnerRadiusPixels(Snap(radius / pixelSize), Snap(innerRadius / pixelSize)) *
+    pixelSize;
+}
+
+//------------------------------------------------------------------------------
+void vtkFisheyeLensSizing::GetInnerRadiusRange(double pixelSize, double radius, double range[2])
+{
+  InnerRadiusRangePixels(Snap(radius / pixelSize), range[0], range[1]);
+  range[0] *= pixelSize;
+  range[1] *= pixelSize;
+}
+
+//------------------------------------------------------------------------------
+double vtkFisheyeLensSizing::NextRadiusUp(double r)
+{
+  return r < FineStepBoundaryPixels ? std::min(r + FineStepPixels, FineStepBoundaryPixels)
+                                    : r + RadiusStepPixels;
+}
+
+//------------------------------------------------------------------------------
+double vtkFisheyeLensSizing::NextRadiusDown(double r)
+{
+  return r > FineStepBoundaryPixels ? std::max(r - RadiusStepPixels, FineStepBoundaryPixels)
+                                    : r - FineStepPixels;
+}
+
+//------------------------------------------------------------------------------
+double vtkFisheyeLensSizing::NextInnerRadiusUp(double ri)
+{
+  return ri < FineStepBoundaryPixels ? std::min(ri + FineStepPixels, FineStepBoundaryPixels)
+                                     : ri + InnerRadiusStepPixels;
+}
+
+//------------------------------------------------------------------------------
+double vtkFisheyeLensSizing::NextInnerRadiusDown(double ri)
+{
+  return ri > FineStepBoundaryPixels ? std::max(ri - InnerRadiusStepPixels, FineStepBoundaryPixels)
+                                     : ri - FineStepPixels;
+}
