@@ -16,7 +16,6 @@ Headless:
 
 import argparse
 import csv
-import math
 import os
 import sys
 
@@ -48,17 +47,29 @@ def read_pores(mhd_path):
     return [{key: float(value) for key, value in row.items()} for row in rows]
 
 
-def _circle(center, radius, normal_axis, line_width, y_offset):
+def read_geometry(mhd_path):
+    """(spacing, origin) of a MetaImage file, from its header (ElementSpacing, Offset)."""
+    header = {}
+    with open(mhd_path) as handle:
+        for line in handle:
+            if "=" in line:
+                key, value = line.split("=", 1)
+                header[key.strip()] = value.split()
+    spacing = [float(v) for v in header.get("ElementSpacing", ["1", "1", "1"])]
+    origin = [float(v) for v in header.get("Offset", header.get("Origin", ["0", "0", "0"]))]
+    return spacing, origin
+
+
+def _circle(center, radius, normal_axis, offset):
     """An Ellipse source (a circle) of the given radius around center, in the slice plane."""
     normal = [0.0, 0.0, 0.0]
     normal[normal_axis] = 1.0
     major = [0.0, 0.0, 0.0]
     major[(normal_axis + 1) % 3] = radius
     c = list(center)
-    c[normal_axis] += y_offset  # a little towards the camera, so the slice never hides it
-    circle = simple.Ellipse(Center=c, Normal=normal, MajorRadiusVector=major, Ratio=1.0,
-                            Resolution=180, Close=1)
-    return circle
+    c[normal_axis] += offset  # a little towards the camera, so the slice never hides it
+    return simple.Ellipse(Center=c, Normal=normal, MajorRadiusVector=major, Ratio=1.0,
+                          Resolution=180, Close=1)
 
 
 def build_scene(data_path, plugin_path, view=None, lens_enabled=True, view_size=(1200, 1000),
@@ -71,12 +82,10 @@ def build_scene(data_path, plugin_path, view=None, lens_enabled=True, view_size=
                                          FileNames=[os.path.abspath(data_path)])
     reader.UpdatePipeline()
     info = reader.GetDataInformation()
-    bounds = info.GetBounds()
-    extent = info.GetExtent()
-    spacing = [(bounds[2 * a + 1] - bounds[2 * a]) / max(1, extent[2 * a + 1] - extent[2 * a])
-               for a in range(3)]
-    origin = [bounds[2 * a] - extent[2 * a] * spacing[a] for a in range(3)]
+    if info.GetNumberOfPoints() == 0:
+        raise RuntimeError("%s: the reader produced no data" % data_path)
     array_name = info.GetPointDataInformation().GetArrayInformation(0).GetName()
+    spacing, origin = read_geometry(data_path)
 
     # The showcase pore: y index of its slice, world centre = origin + index * spacing.
     slice_index = int(round(pore["cy"]))
@@ -89,9 +98,7 @@ def build_scene(data_path, plugin_path, view=None, lens_enabled=True, view_size=
     lens.SliceIndex = slice_index
     lens.Center = center
     lens.LensEnabled = 1 if lens_enabled else 0
-    radius = lens.Radius[0] if hasattr(lens.Radius, "__getitem__") else lens.Radius
-    inner = lens.InnerRadius[0] if hasattr(lens.InnerRadius, "__getitem__") else lens.InnerRadius
-    radius, inner = float(radius), float(inner)
+    radius, inner = float(lens.Radius), float(lens.InnerRadius)  # the input-derived defaults
 
     if view is None:
         view = simple.CreateView("RenderView")
@@ -125,8 +132,8 @@ def build_scene(data_path, plugin_path, view=None, lens_enabled=True, view_size=
 
     # Lens outline: thick at Radius, thin at InnerRadius (the input disc shown inside Radius).
     towards_camera = -0.5 * spacing[1]
-    outer = _circle(center, radius, 1, 3.0, towards_camera)
-    inner_circle = _circle(center, inner, 1, 1.0, towards_camera)
+    outer = _circle(center, radius, 1, towards_camera)
+    inner_circle = _circle(center, inner, 1, towards_camera)
     for source, width, opacity in ((outer, 3.0, 1.0), (inner_circle, 1.5, 0.8)):
         shown = simple.Show(source, view)
         shown.ColorArrayName = ["POINTS", ""]

@@ -20,7 +20,6 @@ import os
 import sys
 
 import numpy as np
-from paraview import simple
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import fisheye_testing as ft  # noqa: E402
