@@ -1,0 +1,108 @@
+/**
+ * @class   vtkFisheyeLensWidget
+ * @brief   Interactive fish-eye lens in a slice view: drag, resize, follow the cursor, thesis keys.
+ *
+ * The widget drives a vtkFisheyeLensRepresentation:
+ * - left button inside the lens drags it, on the outline changes Radius (InnerRadius moves with
+ *   it), on the inner ring changes InnerRadius (never above Radius); a left press outside the
+ *   lens, the other buttons and the wheel are left to the camera (not aborted);
+ * - key O (either case, no Ctrl) toggles the lens, as in the thesis (Algorithm 4.1): on puts the
+ *   lens at the cursor, shows it and starts follow-cursor mode (the lens follows MouseMove with
+ *   no button held; the move events still reach the camera); off hides it and ends follow
+ *   mode. A left press while following drops the lens there (follow mode ends, the lens stays
+ *   on) and drags it while the button is held;
+ * - '+' / '-' (main keyboard and keypad, "equal" with Shift as '+') and Ctrl '+' / Ctrl '-'
+ *   apply vtkFisheyeLensSizing (thesis Algorithm 4.3) with the representation's pixel size,
+ *   only while the lens is on.
+ * The lens settings (Radius, InnerRadius) are kept when the lens is toggled.
+ *
+ * Every change fires StartInteractionEvent, InteractionEvent(s) and EndInteractionEvent, as
+ * vtkSphereWidget2 does, so ParaView's property links pick it up: a drag fires one
+ * InteractionEvent per move between its Start and End; a key, an O toggle and each followed
+ * mouse move fire the three at once. LensEnabled is the representation's LensVisibility; a
+ * filter's LensEnabled follows it by reading that after the events.
+ */
+
+#ifndef vtkFisheyeLensWidget_h
+#define vtkFisheyeLensWidget_h
+
+#include "FisheyeLensWidgetsModule.h" // for export macro
+#include "vtkAbstractWidget.h"
+
+class vtkFisheyeLensRepresentation;
+
+class FISHEYELENSWIDGETS_EXPORT vtkFisheyeLensWidget : public vtkAbstractWidget
+{
+public:
+  static vtkFisheyeLensWidget* New();
+  vtkTypeMacro(vtkFisheyeLensWidget, vtkAbstractWidget);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /**
+   * Set the representation (ParaView's WidgetBase proxy calls this).
+   */
+  void SetRepresentation(vtkFisheyeLensRepresentation* representation);
+
+  /**
+   * The representation as its own type (nullptr until set or created).
+   */
+  vtkFisheyeLensRepresentation* GetLensRepresentation();
+
+  /**
+   * Create a vtkFisheyeLensRepresentation if none is set.
+   */
+  void CreateDefaultRepresentation() override;
+
+  ///@{
+  /**
+   * The lens on or off (the representation's LensVisibility). Turning it off also ends follow
+   * mode. Setting it programmatically fires no interaction events.
+   */
+  void SetLensEnabled(vtkTypeBool enabled);
+  vtkTypeBool GetLensEnabled();
+  ///@}
+
+  ///@{
+  /**
+   * Follow-cursor mode: while on (and the lens is on) the lens centre follows mouse moves
+   * without a button held. Key O switches it together with the lens. Default off.
+   */
+  vtkSetClampMacro(FollowCursor, vtkTypeBool, 0, 1);
+  vtkGetMacro(FollowCursor, vtkTypeBool);
+  vtkBooleanMacro(FollowCursor, vtkTypeBool);
+  ///@}
+
+  enum WidgetStateType
+  {
+    Start = 0,
+    Active
+  };
+
+  /**
+   * Start (idle) or Active (a left-button drag is in progress).
+   */
+  vtkGetMacro(WidgetState, int);
+
+protected:
+  vtkFisheyeLensWidget();
+  ~vtkFisheyeLensWidget() override;
+
+  static void SelectAction(vtkAbstractWidget* widget);
+  static void EndSelectAction(vtkAbstractWidget* widget);
+  static void MoveAction(vtkAbstractWidget* widget);
+  static void KeyPressAction(vtkAbstractWidget* widget);
+
+  // Start, Interaction and End interaction events at once, then render.
+  void FireSingleChange();
+  // Put the lens centre at the cursor; false when the cursor misses the slice plane.
+  bool MoveLensToCursor();
+
+  int WidgetState = Start;
+  vtkTypeBool FollowCursor = 0;
+
+private:
+  vtkFisheyeLensWidget(const vtkFisheyeLensWidget&) = delete;
+  void operator=(const vtkFisheyeLensWidget&) = delete;
+};
+
+#endif
