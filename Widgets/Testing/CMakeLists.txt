@@ -1,7 +1,10 @@
 # C++ tests of FisheyeLens::Widgets (plain executables, one per file). The widget tests open a
 # real render window: run them with a display (ctest runs the suite under xvfb-run).
 set(fisheye_widget_tests
-  TestFisheyeLensSizing)
+  TestFisheyeLensSizing
+  TestFisheyeLensRepresentation
+  TestFisheyeLensWidgetInteraction
+  TestFisheyeLensWidgetKeys)
 
 foreach (test IN LISTS fisheye_widget_tests)
   add_executable(${test} Cxx/${test}.cxx)
