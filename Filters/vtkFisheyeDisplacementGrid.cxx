@@ -199,6 +199,10 @@ void vtkFisheyeDisplacementGrid::BuildLevel(Level& level, int step, double reach
 void vtkFisheyeDisplacementGrid::InterpolateRow(
   const Level& level, int row, int first, int last, float* positions) const
 {
+  if (first >= last)
+  {
+    return;
+  }
   const int stepU = level.Step[0];
   const int stepV = level.Step[1];
   const int nodesU = level.Nodes[0];
@@ -242,13 +246,28 @@ void vtkFisheyeDisplacementGrid::InterpolateRow(
 //------------------------------------------------------------------------------
 void vtkFisheyeDisplacementGrid::ComputeRow(int row, float* positions) const
 {
-  // Coarsest over the row, then each finer level over its span of it.
-  for (const Level& level : this->Levels)
+  // The levels' spans of a row are nested intervals: the finest first, then each coarser
+  // level on what is left of its span on either side.
+  int covered0 = 0, covered1 = 0;
+  for (auto level = this->Levels.rbegin(); level != this->Levels.rend(); ++level)
   {
-    if (row >= level.Pixel0[1] && row < level.PixelEnd[1])
+    if (row < level->Pixel0[1] || row >= level->PixelEnd[1])
     {
-      this->InterpolateRow(level, row, level.Pixel0[0], level.PixelEnd[0], positions);
+      continue;
     }
+    const int p0 = level->Pixel0[0];
+    const int p1 = level->PixelEnd[0];
+    if (covered1 <= covered0)
+    {
+      this->InterpolateRow(*level, row, p0, p1, positions);
+    }
+    else
+    {
+      this->InterpolateRow(*level, row, p0, std::max(p0, covered0), positions);
+      this->InterpolateRow(*level, row, std::min(p1, covered1), p1, positions);
+    }
+    covered0 = covered1 <= covered0 ? p0 : std::min(covered0, p0);
+    covered1 = std::max(covered1, p1);
   }
   for (const ExactPixel& e : this->Exact[row])
   {

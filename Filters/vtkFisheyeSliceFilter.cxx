@@ -22,6 +22,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <sstream>
 #include <vector>
 
@@ -287,6 +288,10 @@ int vtkFisheyeSliceFilter::RequestData(
     vtkErrorMacro("Input and output must be vtkImageData.");
     return 0;
   }
+  // Keep the previous output's arrays: those nobody else holds are reused below, which spares
+  // the page faults of fresh allocations (the bulk of an update's cost for large slices).
+  vtkNew<vtkPointData> previous;
+  previous->ShallowCopy(output->GetPointData());
   output->Initialize();
 
   int ext[6];
@@ -432,7 +437,19 @@ int vtkFisheyeSliceFilter::RequestData(
                                       << "' is not numeric; it is not passed to the output.");
       continue;
     }
-    auto out = vtkSmartPointer<vtkDataArray>::Take(in->NewInstance());
+    // Reusable: held only by `previous` and `out`, and of the same kind and size.
+    vtkSmartPointer<vtkDataArray> out = in->GetName() ? previous->GetArray(in->GetName()) : nullptr;
+    if (!out || out->GetReferenceCount() != 2 || out == in ||
+      std::strcmp(out->GetClassName(), in->GetClassName()) != 0 ||
+      out->GetNumberOfComponents() != in->GetNumberOfComponents() ||
+      out->GetNumberOfTuples() != outTuples)
+    {
+      out = vtkSmartPointer<vtkDataArray>::Take(in->NewInstance());
+    }
+    else
+    {
+      out->Modified();
+    }
     out->SetName(in->GetName());
     out->SetNumberOfComponents(in->GetNumberOfComponents());
     for (int c = 0; c < in->GetNumberOfComponents(); ++c)
