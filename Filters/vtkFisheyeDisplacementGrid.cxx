@@ -104,7 +104,8 @@ void vtkFisheyeDisplacementGrid::BuildExact(
   this->NumberOfExact = static_cast<long long>(pixels.size());
 
   vtkFisheyeParallel::For(0, static_cast<vtkIdType>(pixels.size()), threads, 256,
-    [&](vtkIdType begin, vtkIdType end) {
+    [&](vtkIdType begin, vtkIdType end)
+    {
       for (vtkIdType k = begin; k < end; ++k)
       {
         const int j = pixels[k].first;
@@ -133,13 +134,12 @@ vtkFisheyeDisplacementGrid::ThinPlateSplineSingularities(const vtkFisheyeLensLan
 }
 
 //------------------------------------------------------------------------------
-void vtkFisheyeDisplacementGrid::BuildLevel(Level& level, int step, double reach, double ci,
-  double cj, const Mapping& mapping, int threads)
+void vtkFisheyeDisplacementGrid::BuildLevel(
+  Level& level, int step, double reach, double ci, double cj, const Mapping& mapping, int threads)
 {
   // The square around (ci, cj) that holds the disc of radius `reach`, clipped to the slice.
-  const auto clampPixel = [](double x, int n) {
-    return static_cast<int>(std::max(0.0, std::min(static_cast<double>(n), x)));
-  };
+  const auto clampPixel = [](double x, int n)
+  { return static_cast<int>(std::max(0.0, std::min(static_cast<double>(n), x))); };
   const double hu = reach / std::abs(this->Frame.GetSpacingU());
   const double hv = reach / std::abs(this->Frame.GetSpacingV());
   if (std::isinf(reach))
@@ -177,22 +177,24 @@ void vtkFisheyeDisplacementGrid::BuildLevel(Level& level, int step, double reach
 
   const int* local = this->Frame.GetLocalExtent();
   const vtkFisheyeSliceFrame& frame = this->Frame;
-  vtkFisheyeParallel::For(0, level.Nodes[1], threads, 8, [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType nj = begin; nj < end; ++nj)
+  vtkFisheyeParallel::For(0, level.Nodes[1], threads, 8,
+    [&](vtkIdType begin, vtkIdType end)
     {
-      const double pj = level.Pixel0[1] + (static_cast<double>(nj) - 1.0) * level.Step[1];
-      const double v = frame.IndexToV(local[2] + pj);
-      float* d = level.Displacement.data() + 2 * nj * level.Nodes[0];
-      for (int ni = 0; ni < level.Nodes[0]; ++ni)
+      for (vtkIdType nj = begin; nj < end; ++nj)
       {
-        const double pi = level.Pixel0[0] + (ni - 1.0) * level.Step[0];
-        double out[2];
-        mapping(frame.IndexToU(local[0] + pi), v, out);
-        d[2 * ni] = static_cast<float>(frame.UToIndex(out[0]) - local[0] - pi);
-        d[2 * ni + 1] = static_cast<float>(frame.VToIndex(out[1]) - local[2] - pj);
+        const double pj = level.Pixel0[1] + (static_cast<double>(nj) - 1.0) * level.Step[1];
+        const double v = frame.IndexToV(local[2] + pj);
+        float* d = level.Displacement.data() + 2 * nj * level.Nodes[0];
+        for (int ni = 0; ni < level.Nodes[0]; ++ni)
+        {
+          const double pi = level.Pixel0[0] + (ni - 1.0) * level.Step[0];
+          double out[2];
+          mapping(frame.IndexToU(local[0] + pi), v, out);
+          d[2 * ni] = static_cast<float>(frame.UToIndex(out[0]) - local[0] - pi);
+          d[2 * ni + 1] = static_cast<float>(frame.VToIndex(out[1]) - local[2] - pj);
+        }
       }
-    }
-  });
+    });
 }
 
 //------------------------------------------------------------------------------

@@ -9,11 +9,11 @@
  * 32 px over the rest of the slice (the spline flattens out away from the lens; the levels were
  * chosen by measuring the error, TestFisheyeDisplacementGrid). Each pixel's displacement is the
  * Catmull-Rom (C1, interpolating) cubic interpolation of the finest grid it lies in, separable:
- * once per row along v, then per pixel along u with tabulated weights. Near its landmarks the spline's curvature has
- * a logarithmic singularity that no cubic follows, so the pixels within a few pixels of each
- * "singular point" (the landmarks) are evaluated exactly. Steps are in pixels of the smaller
- * spacing ("px"), so anisotropic slices get proportionally more nodes along the coarser axis.
- * With the thesis landmarks this stays within 0.05 px of the exact spline everywhere
+ * once per row along v, then per pixel along u with tabulated weights. Near its landmarks the
+ * spline's curvature has a logarithmic singularity that no cubic follows, so the pixels within a
+ * few pixels of each "singular point" (the landmarks) are evaluated exactly. Steps are in pixels of
+ * the smaller spacing ("px"), so anisotropic slices get proportionally more nodes along the coarser
+ * axis. With the thesis landmarks this stays within 0.05 px of the exact spline everywhere
  * (measured by the tests and the benchmark).
  *
  * Positions come out as continuous slice-local indices (0 .. nu - 1, 0 .. nv - 1) ready for
@@ -37,7 +37,6 @@ class FISHEYELENSFILTERS_EXPORT vtkFisheyeDisplacementGrid
 public:
   /** Sampling direction of a lens: out = where the output point (u, v) samples the input. */
   using Mapping = std::function<void(double u, double v, double out[2])>;
-
 
   /** A point (u, v) near which the mapping is evaluated exactly, within RadiusPixels px. */
   struct Singularity
@@ -73,9 +72,9 @@ private:
   struct Level
   {
     int Step[2] = { 1, 1 };
-    int Pixel0[2] = { 0, 0 };    // pixel (slice-local) of node (1, 1)
-    int PixelEnd[2] = { 0, 0 };  // pixels [Pixel0, PixelEnd) are served by this level
-    int Nodes[2] = { 0, 0 };     // node counts along u and v (one extra ring each side)
+    int Pixel0[2] = { 0, 0 };        // pixel (slice-local) of node (1, 1)
+    int PixelEnd[2] = { 0, 0 };      // pixels [Pixel0, PixelEnd) are served by this level
+    int Nodes[2] = { 0, 0 };         // node counts along u and v (one extra ring each side)
     std::vector<float> Displacement; // 2 floats per node, u fastest
     std::vector<float> Weights[2];   // 4 Catmull-Rom weights per phase 0 .. Step - 1
   };
@@ -95,7 +94,7 @@ private:
   vtkFisheyeSliceFrame Frame;
   int NumberOfU = 0;
   int NumberOfV = 0;
-  std::vector<Level> Levels; // coarsest (whole slice) first
+  std::vector<Level> Levels;                  // coarsest (whole slice) first
   std::vector<std::vector<ExactPixel>> Exact; // per row, sorted by column
   long long NumberOfExact = 0;
 };

@@ -56,8 +56,8 @@ bool IsEmptyExtent(const int e[6])
 
 double DefaultRadius(const vtkFisheyeSliceFrame& frame)
 {
-  return std::min(
-    DefaultRadiusPixels * frame.GetPixelSize(), DefaultRadiusShortSideFraction * frame.GetShortSide());
+  return std::min(DefaultRadiusPixels * frame.GetPixelSize(),
+    DefaultRadiusShortSideFraction * frame.GetShortSide());
 }
 
 // Distance from (u, v) to the rectangle b = (umin, umax, vmin, vmax); 0 inside.
@@ -123,8 +123,8 @@ void vtkFisheyeSliceFilter::SetCenter(double x, double y, double z)
 {
   // NaN equals NaN here, so that setting the same invalid value does not keep re-executing.
   const auto same = [](double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); };
-  const bool unchanged = this->CenterSet && same(this->Center[0], x) &&
-    same(this->Center[1], y) && same(this->Center[2], z);
+  const bool unchanged = this->CenterSet && same(this->Center[0], x) && same(this->Center[1], y) &&
+    same(this->Center[2], z);
   if (!unchanged)
   {
     this->Center[0] = x;
@@ -178,10 +178,11 @@ int vtkFisheyeSliceFilter::ClampedSliceIndex(const int wholeExtent[6], bool warn
   const int clamped = std::max(first, std::min(last, this->SliceIndex));
   if (warn && clamped != this->SliceIndex)
   {
-    vtkWarningMacro("SliceIndex " << this->SliceIndex << " is outside the input's "
-                                  << vtkFisheyeSliceFrame::GetOrientationName(this->SliceOrientation)
-                                  << " slice range [" << first << ", " << last
-                                  << "]; using slice " << clamped << ".");
+    vtkWarningMacro(
+      "SliceIndex " << this->SliceIndex << " is outside the input's "
+                    << vtkFisheyeSliceFrame::GetOrientationName(this->SliceOrientation)
+                    << " slice range [" << first << ", " << last << "]; using slice " << clamped
+                    << ".");
   }
   return clamped;
 }
@@ -360,9 +361,8 @@ int vtkFisheyeSliceFilter::RequestData(
     {
       error = false;
       why << "Center (" << this->Center[0] << ", " << this->Center[1] << ", " << this->Center[2]
-          << ") puts the whole lens (Radius " << radius << ") off the " << orientation
-          << " slice [" << bounds[0] << ", " << bounds[1] << "] x [" << bounds[2] << ", "
-          << bounds[3] << "].";
+          << ") puts the whole lens (Radius " << radius << ") off the " << orientation << " slice ["
+          << bounds[0] << ", " << bounds[1] << "] x [" << bounds[2] << ", " << bounds[3] << "].";
     }
     if (!why.str().empty())
     {
@@ -402,15 +402,16 @@ int vtkFisheyeSliceFilter::RequestData(
   vtkFisheyeThinPlateSplineMapping mapping;
   if (!mapping.SetLandmarks(landmarks))
   {
-    vtkErrorMacro("The lens landmarks for Center (" << cu << ", " << cv << ") and Radius " << radius
-                                                   << " give a singular spline; the slice is passed"
-                                                      " through without the lens.");
+    vtkErrorMacro("The lens landmarks for Center ("
+      << cu << ", " << cv << ") and Radius " << radius
+      << " give a singular spline; the slice is passed"
+         " through without the lens.");
     PassThrough(input, outExt, output);
     return 1;
   }
   vtkFisheyeDisplacementGrid grid;
-  grid.Build([&mapping](double u, double v, double out[2]) { mapping.Map(u, v, out); }, frame,
-    cu, cv, radius, vtkFisheyeDisplacementGrid::ThinPlateSplineSingularities(landmarks),
+  grid.Build([&mapping](double u, double v, double out[2]) { mapping.Map(u, v, out); }, frame, cu,
+    cv, radius, vtkFisheyeDisplacementGrid::ThinPlateSplineSingularities(landmarks),
     this->NumberOfThreads);
 
   output->SetExtent(outExt);
@@ -433,8 +434,9 @@ int vtkFisheyeSliceFilter::RequestData(
     if (!in)
     {
       vtkAbstractArray* abstract = inPD->GetAbstractArray(a);
-      vtkWarningMacro("Point array '" << (abstract && abstract->GetName() ? abstract->GetName() : "")
-                                      << "' is not numeric; it is not passed to the output.");
+      vtkWarningMacro("Point array '"
+        << (abstract && abstract->GetName() ? abstract->GetName() : "")
+        << "' is not numeric; it is not passed to the output.");
       continue;
     }
     // Reusable: held only by `previous` and `out`, and of the same kind and size.
@@ -489,24 +491,26 @@ int vtkFisheyeSliceFilter::RequestData(
         (r.IsThreadSafe() ? parallel : sequential).push_back(r);
       }
     }
-    const auto resampleRows = [&](const std::vector<vtkFisheyeSliceResampler>& jobs,
-                                int threads) {
+    const auto resampleRows = [&](const std::vector<vtkFisheyeSliceResampler>& jobs, int threads)
+    {
       if (jobs.empty())
       {
         return;
       }
       const vtkIdType minRows = std::max(1, 8192 / std::max(1, frame.GetNumberOfU()));
-      vtkFisheyeParallel::For(0, nv, threads, minRows, [&](vtkIdType begin, vtkIdType end) {
-        std::vector<float> positions(2 * static_cast<size_t>(frame.GetNumberOfU()));
-        for (vtkIdType row = begin; row < end; ++row)
+      vtkFisheyeParallel::For(0, nv, threads, minRows,
+        [&](vtkIdType begin, vtkIdType end)
         {
-          grid.ComputeRow(static_cast<int>(row), positions.data());
-          for (const vtkFisheyeSliceResampler& job : jobs)
+          std::vector<float> positions(2 * static_cast<size_t>(frame.GetNumberOfU()));
+          for (vtkIdType row = begin; row < end; ++row)
           {
-            job.ResampleRow(static_cast<int>(row), positions.data());
+            grid.ComputeRow(static_cast<int>(row), positions.data());
+            for (const vtkFisheyeSliceResampler& job : jobs)
+            {
+              job.ResampleRow(static_cast<int>(row), positions.data());
+            }
           }
-        }
-      });
+        });
     };
     resampleRows(parallel, this->NumberOfThreads);
     resampleRows(sequential, 1);
@@ -534,8 +538,9 @@ int vtkFisheyeSliceFilter::RequestData(
 void vtkFisheyeSliceFilter::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "SliceOrientation: "
-     << vtkFisheyeSliceFrame::GetOrientationName(this->SliceOrientation) << "\n";
+  os << indent
+     << "SliceOrientation: " << vtkFisheyeSliceFrame::GetOrientationName(this->SliceOrientation)
+     << "\n";
   os << indent << "SliceIndex: " << this->SliceIndex
      << (this->SliceIndexSet ? "" : " (unset: middle slice)") << "\n";
   os << indent << "Center: (" << this->Center[0] << ", " << this->Center[1] << ", "
@@ -552,8 +557,8 @@ void vtkFisheyeSliceFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SliceIndexRange: [" << this->SliceIndexRange[0] << ", "
      << this->SliceIndexRange[1] << "]\n";
   os << indent << "InputBounds: [" << this->InputBounds[0] << ", " << this->InputBounds[1] << ", "
-     << this->InputBounds[2] << ", " << this->InputBounds[3] << ", " << this->InputBounds[4]
-     << ", " << this->InputBounds[5] << "]\n";
+     << this->InputBounds[2] << ", " << this->InputBounds[3] << ", " << this->InputBounds[4] << ", "
+     << this->InputBounds[5] << "]\n";
   os << indent << "RadiusDefault: " << this->RadiusDefault[0] << "\n";
   os << indent << "InnerRadiusDefault: " << this->InnerRadiusDefault[0] << "\n";
   os << indent << "WarnedCellData: " << this->WarnedCellData << "\n";

@@ -36,8 +36,8 @@ public:
    * Build the frame of the slice with the given orientation through an image with this
    * (whole) extent, origin and spacing.
    */
-  vtkFisheyeSliceFrame(int orientation, const int extent[6], const double origin[3],
-    const double spacing[3]);
+  vtkFisheyeSliceFrame(
+    int orientation, const int extent[6], const double origin[3], const double spacing[3]);
 
   /**
    * Axis indices (0 = x, 1 = y, 2 = z) of u, v and the slice normal for an orientation.

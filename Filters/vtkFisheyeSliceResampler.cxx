@@ -58,7 +58,10 @@ struct RawAccess
   T* Out;
   int NC;
   double Get(vtkIdType t, int c) const { return static_cast<double>(this->In[t * this->NC + c]); }
-  void Set(vtkIdType t, int c, double v) const { this->Out[t * this->NC + c] = ConvertSample<T>(v); }
+  void Set(vtkIdType t, int c, double v) const
+  {
+    this->Out[t * this->NC + c] = ConvertSample<T>(v);
+  }
 };
 
 struct GenericAccess
@@ -256,9 +259,8 @@ vtkFisheyeSliceResampler::RowFunction TypedRowFunction(int mode)
 bool vtkFisheyeSliceResampler::Prepare(vtkDataArray* input, const Slice& inputSlice,
   int interpolation, vtkDataArray* output, const Slice& outputSlice)
 {
-  const auto lastTuple = [](const Slice& s) {
-    return s.Offset + (s.NumberOfU - 1) * s.StrideU + (s.NumberOfV - 1) * s.StrideV;
-  };
+  const auto lastTuple = [](const Slice& s)
+  { return s.Offset + (s.NumberOfU - 1) * s.StrideU + (s.NumberOfV - 1) * s.StrideV; };
   this->Typed = nullptr;
   if (!input || !output || inputSlice.NumberOfU <= 0 || inputSlice.NumberOfV <= 0 ||
     outputSlice.NumberOfU != inputSlice.NumberOfU ||
@@ -302,13 +304,16 @@ void vtkFisheyeSliceResampler::ResampleRow(int row, const float* positions) cons
   switch (this->Mode)
   {
     case NEAREST:
-      vtkFisheyeSliceResamplerRows<GenericAccess, NEAREST>::Run(a, this->In, this->Out, row, positions);
+      vtkFisheyeSliceResamplerRows<GenericAccess, NEAREST>::Run(
+        a, this->In, this->Out, row, positions);
       break;
     case CUBIC:
-      vtkFisheyeSliceResamplerRows<GenericAccess, CUBIC>::Run(a, this->In, this->Out, row, positions);
+      vtkFisheyeSliceResamplerRows<GenericAccess, CUBIC>::Run(
+        a, this->In, this->Out, row, positions);
       break;
     default:
-      vtkFisheyeSliceResamplerRows<GenericAccess, LINEAR>::Run(a, this->In, this->Out, row, positions);
+      vtkFisheyeSliceResamplerRows<GenericAccess, LINEAR>::Run(
+        a, this->In, this->Out, row, positions);
       break;
   }
 }

@@ -27,8 +27,8 @@
 #define vtkFisheyeThinPlateSplineMapping_h
 
 #include "FisheyeLensFiltersModule.h" // for export macro
-#include "vtkFisheyeLensLandmarks.h"   // for NumberOfLandmarks
-#include "vtkSmartPointer.h"           // for vtkSmartPointer
+#include "vtkFisheyeLensLandmarks.h"  // for NumberOfLandmarks
+#include "vtkSmartPointer.h"          // for vtkSmartPointer
 
 class vtkThinPlateSplineTransform;
 
@@ -64,12 +64,12 @@ private:
   vtkSmartPointer<vtkThinPlateSplineTransform> Transform;
   double Offset[2] = { 0.0, 0.0 }; // local = (p - Offset) * Scale
   double Scale = 1.0;
-  int Count = 0;                   // landmarks kept (coincident sources dropped)
-  double SourceU[N] = {};          // local coordinates
+  int Count = 0;          // landmarks kept (coincident sources dropped)
+  double SourceU[N] = {}; // local coordinates
   double SourceV[N] = {};
-  double WeightU[N] = {};          // kernel weights of the local displacement
+  double WeightU[N] = {}; // kernel weights of the local displacement
   double WeightV[N] = {};
-  double Affine[6] = {};           // local displacement's affine part: a0 + a1 u + a2 v, ...
+  double Affine[6] = {}; // local displacement's affine part: a0 + a1 u + a2 v, ...
 };
 
 #endif

@@ -66,7 +66,8 @@ Volume Generate(const Parameters& p)
   {
     for (int y = 0; y < ny; ++y)
     {
-      const float base = static_cast<float>(MatrixValue + 700.0 * std::sin(2.0 * Pi * y / plyPeriod));
+      const float base =
+        static_cast<float>(MatrixValue + 700.0 * std::sin(2.0 * Pi * y / plyPeriod));
       float* row = v.data() + (static_cast<std::size_t>(z) * ny + y) * nx;
       std::fill(row, row + nx, base);
     }

@@ -67,24 +67,35 @@ void TestBadLensParameters(vtkImageData* input)
 {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
-  const auto lens = [](vtkFisheyeSliceFilter* f, double cx, double cy, double r, double ri) {
+  const auto lens = [](vtkFisheyeSliceFilter* f, double cx, double cy, double r, double ri)
+  {
     f->SetSliceIndex(4);
     f->SetCenter(cx, cy, 0);
     f->SetRadius(r);
     f->SetInnerRadius(ri);
   };
-  ExpectError(input, "NaN centre", "Center", [&](vtkFisheyeSliceFilter* f) { lens(f, nan, 20, 8, 6); });
-  ExpectError(input, "infinite centre", "Center", [&](vtkFisheyeSliceFilter* f) { lens(f, 25, inf, 8, 6); });
-  ExpectError(input, "NaN centre along the normal", "Center", [&](vtkFisheyeSliceFilter* f) {
-    lens(f, 25, 20, 8, 6);
-    f->SetCenter(25, 20, nan);
-  });
-  ExpectError(input, "radius 0", "Radius", [&](vtkFisheyeSliceFilter* f) { lens(f, 25, 20, 0, 0); });
-  ExpectError(input, "negative radius", "Radius", [&](vtkFisheyeSliceFilter* f) { lens(f, 25, 20, -5, 1); });
-  ExpectError(input, "NaN radius", "Radius", [&](vtkFisheyeSliceFilter* f) { lens(f, 25, 20, nan, 1); });
-  ExpectError(input, "inner radius > radius", "InnerRadius", [&](vtkFisheyeSliceFilter* f) { lens(f, 25, 20, 8, 9); });
-  ExpectError(input, "inner radius 0", "InnerRadius", [&](vtkFisheyeSliceFilter* f) { lens(f, 25, 20, 8, 0); });
-  ExpectError(input, "infinite inner radius", "InnerRadius", [&](vtkFisheyeSliceFilter* f) { lens(f, 25, 20, 8, inf); });
+  ExpectError(
+    input, "NaN centre", "Center", [&](vtkFisheyeSliceFilter* f) { lens(f, nan, 20, 8, 6); });
+  ExpectError(
+    input, "infinite centre", "Center", [&](vtkFisheyeSliceFilter* f) { lens(f, 25, inf, 8, 6); });
+  ExpectError(input, "NaN centre along the normal", "Center",
+    [&](vtkFisheyeSliceFilter* f)
+    {
+      lens(f, 25, 20, 8, 6);
+      f->SetCenter(25, 20, nan);
+    });
+  ExpectError(
+    input, "radius 0", "Radius", [&](vtkFisheyeSliceFilter* f) { lens(f, 25, 20, 0, 0); });
+  ExpectError(
+    input, "negative radius", "Radius", [&](vtkFisheyeSliceFilter* f) { lens(f, 25, 20, -5, 1); });
+  ExpectError(
+    input, "NaN radius", "Radius", [&](vtkFisheyeSliceFilter* f) { lens(f, 25, 20, nan, 1); });
+  ExpectError(input, "inner radius > radius", "InnerRadius",
+    [&](vtkFisheyeSliceFilter* f) { lens(f, 25, 20, 8, 9); });
+  ExpectError(input, "inner radius 0", "InnerRadius",
+    [&](vtkFisheyeSliceFilter* f) { lens(f, 25, 20, 8, 0); });
+  ExpectError(input, "infinite inner radius", "InnerRadius",
+    [&](vtkFisheyeSliceFilter* f) { lens(f, 25, 20, 8, inf); });
 
   // Lens entirely off the slice: a warning, the unwarped slice.
   Outcome off = Run(input, [&](vtkFisheyeSliceFilter* f) { lens(f, 200, 20, 8, 6); });
@@ -99,10 +110,12 @@ void TestBadLensParameters(vtkImageData* input)
   // Slice index out of range: clamped with a warning naming SliceIndex.
   for (int index : { 1000, -3 })
   {
-    Outcome o = Run(input, [&](vtkFisheyeSliceFilter* f) {
-      lens(f, 25, 20, 8, 6);
-      f->SetSliceIndex(index);
-    });
+    Outcome o = Run(input,
+      [&](vtkFisheyeSliceFilter* f)
+      {
+        lens(f, 25, 20, 8, 6);
+        f->SetSliceIndex(index);
+      });
     const int expected = index > 0 ? 9 : 0;
     int e[6];
     o.Output->GetExtent(e);
@@ -124,9 +137,8 @@ void TestEmptyAndTwoDimensionalInput()
   auto flat = MakeImage(ext2d, Origin, Spacing, VTK_FLOAT, 1, Pattern);
   for (int orientation : { vtkFisheyeSliceFilter::SLICE_YZ, vtkFisheyeSliceFilter::SLICE_XZ })
   {
-    Outcome f = Run(flat, [&](vtkFisheyeSliceFilter* filter) {
-      filter->SetSliceOrientation(orientation);
-    });
+    Outcome f =
+      Run(flat, [&](vtkFisheyeSliceFilter* filter) { filter->SetSliceOrientation(orientation); });
     const std::string name = orientation == vtkFisheyeSliceFilter::SLICE_YZ ? "YZ" : "XZ";
     Check(f.Log->ErrorMentions("SliceOrientation"), "2D input, " + name + ": error");
     Check(f.Output->GetNumberOfPoints() > 0 && f.Output->GetPointData()->GetScalars() != nullptr,
@@ -162,12 +174,14 @@ void TestUnusualArrays(vtkImageData* input)
   }
   image->GetPointData()->AddArray(soa);
 
-  Outcome o = Run(image, [](vtkFisheyeSliceFilter* f) {
-    f->SetSliceIndex(4);
-    f->SetCenter(25, 20, 0);
-    f->SetRadius(10);
-    f->SetInnerRadius(7);
-  });
+  Outcome o = Run(image,
+    [](vtkFisheyeSliceFilter* f)
+    {
+      f->SetSliceIndex(4);
+      f->SetCenter(25, 20, 0);
+      f->SetRadius(10);
+      f->SetInnerRadius(7);
+    });
   Check(o.Log->WarningMentions("names"), "string array: warning names it");
   Check(o.Output->GetPointData()->GetAbstractArray("names") == nullptr, "string array dropped");
   Check(o.Log->WarningMentions("cell data"), "cell data: warning");

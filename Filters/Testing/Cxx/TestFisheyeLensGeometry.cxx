@@ -14,7 +14,7 @@ using namespace FisheyeTest;
 
 namespace
 {
-const int Extent[6] = { 2, 101, -5, 44, 10, 39 };    // 100 x 50 x 30 samples
+const int Extent[6] = { 2, 101, -5, 44, 10, 39 }; // 100 x 50 x 30 samples
 const double Origin[3] = { -10.0, 5.0, 2.5 };
 const double Spacing[3] = { 0.5, 0.8, 1.2 };
 
@@ -94,8 +94,8 @@ void CheckFrame(int orientation, int uAxis, int vAxis, int nAxis)
   {
     double p[2];
     mapping.Map(lm.GetSource(i)[0], lm.GetSource(i)[1], p);
-    worst = std::max({ worst, std::abs(p[0] - lm.GetTarget(i)[0]),
-      std::abs(p[1] - lm.GetTarget(i)[1]) });
+    worst =
+      std::max({ worst, std::abs(p[0] - lm.GetTarget(i)[0]), std::abs(p[1] - lm.GetTarget(i)[1]) });
   }
   CheckNear(worst, 0.0, 1e-6 * (b[1] - b[0]), name + " max |T(source) - target|");
 

@@ -167,13 +167,15 @@ void TestAxisPermutation()
     const int bext[6] = { 0, dims[ax[0]] - 1, 0, dims[ax[1]] - 1, 0, dims[ax[2]] - 1 };
     const double bs[3] = { spacing[ax[0]], spacing[ax[1]], spacing[ax[2]] };
     const double bo[3] = { origin[ax[0]], origin[ax[1]], origin[ax[2]] };
-    auto b = MakeImage(bext, bo, bs, VTK_DOUBLE, 1, [&](int i, int j, int k, int) {
-      int idx[3];
-      idx[ax[0]] = i;
-      idx[ax[1]] = j;
-      idx[ax[2]] = k;
-      return Value(a, idx[0], idx[1], idx[2]);
-    });
+    auto b = MakeImage(bext, bo, bs, VTK_DOUBLE, 1,
+      [&](int i, int j, int k, int)
+      {
+        int idx[3];
+        idx[ax[0]] = i;
+        idx[ax[1]] = j;
+        idx[ax[2]] = k;
+        return Value(a, idx[0], idx[1], idx[2]);
+      });
     Lens la;
     la.Orientation = o;
     la.Slice = 17;
@@ -358,9 +360,8 @@ void TestTypesAndComponents()
     { VTK_UNSIGNED_INT, 1, 2.0, 0, 1 } };
   for (const auto& tc : cases)
   {
-    const auto f = [&](int i, int j, int k, int c) {
-      return tc.Offset + tc.Scale * Pattern(i, j, k, c);
-    };
+    const auto f = [&](int i, int j, int k, int c)
+    { return tc.Offset + tc.Scale * Pattern(i, j, k, c); };
     auto image = MakeImage(ext, origin, spacing, tc.Type, tc.Components, f);
     vtkNew<vtkIntArray> other;
     other->SetName("labels");
@@ -374,8 +375,8 @@ void TestTypesAndComponents()
     auto out = Run(image, lens);
     auto ref = Run(reference, lens);
     vtkDataArray* scalars = out->GetPointData()->GetScalars();
-    const std::string name = std::string(vtkImageScalarTypeNameMacro(tc.Type)) + " x" +
-      std::to_string(tc.Components);
+    const std::string name =
+      std::string(vtkImageScalarTypeNameMacro(tc.Type)) + " x" + std::to_string(tc.Components);
     if (!Check(scalars != nullptr && scalars->GetName() == std::string("values"),
           name + ": active scalars stay active"))
     {
@@ -436,8 +437,8 @@ void TestVolumeModeAndPassThrough()
   int oe[6];
   volume->GetExtent(oe);
   Check(std::equal(ext, ext + 6, oe), "Volume output extent == input extent");
-  Check(progressEvents >= 30, "Volume mode reports progress (" + std::to_string(progressEvents) +
-      " events)");
+  Check(progressEvents >= 30,
+    "Volume mode reports progress (" + std::to_string(progressEvents) + " events)");
   for (int k : { 0, 13, 29 })
   {
     lens.Mode = vtkFisheyeSliceFilter::OUTPUT_SLICE;
@@ -453,8 +454,7 @@ void TestVolumeModeAndPassThrough()
   // Lens off: Volume passes the input's arrays through shallowly; Slice gives the input slice.
   filter->SetLensEnabled(0);
   filter->Update();
-  Check(filter->GetOutput()->GetPointData()->GetScalars() ==
-      image->GetPointData()->GetScalars(),
+  Check(filter->GetOutput()->GetPointData()->GetScalars() == image->GetPointData()->GetScalars(),
     "LensEnabled 0, Volume: shallow pass-through");
   filter->SetOutputMode(vtkFisheyeSliceFilter::OUTPUT_SLICE);
   filter->SetSliceIndex(7);
