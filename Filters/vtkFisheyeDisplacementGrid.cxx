@@ -106,14 +106,19 @@ void vtkFisheyeDisplacementGrid::BuildExact(
   vtkFisheyeParallel::For(0, static_cast<vtkIdType>(pixels.size()), threads, 256,
     [&](vtkIdType begin, vtkIdType end)
     {
-      for (vtkIdType k = begin; k < end; ++k)
+      const int n = static_cast<int>(end - begin);
+      std::vector<double> u(n), v(n), pu(n), pv(n);
+      for (int k = 0; k < n; ++k)
       {
-        const int j = pixels[k].first;
-        ExactPixel& e = *pixels[k].second;
-        double out[2];
-        mapping(frame.IndexToU(local[0] + e.Column), frame.IndexToV(local[2] + j), out);
-        e.Position[0] = static_cast<float>(frame.UToIndex(out[0]) - local[0]);
-        e.Position[1] = static_cast<float>(frame.VToIndex(out[1]) - local[2]);
+        u[k] = frame.IndexToU(local[0] + pixels[begin + k].second->Column);
+        v[k] = frame.IndexToV(local[2] + pixels[begin + k].first);
+      }
+      mapping(n, u.data(), v.data(), pu.data(), pv.data());
+      for (int k = 0; k < n; ++k)
+      {
+        ExactPixel& e = *pixels[begin + k].second;
+        e.Position[0] = static_cast<float>(frame.UToIndex(pu[k]) - local[0]);
+        e.Position[1] = static_cast<float>(frame.VToIndex(pv[k]) - local[2]);
       }
     });
 }
@@ -122,13 +127,30 @@ void vtkFisheyeDisplacementGrid::BuildExact(
 std::vector<vtkFisheyeDisplacementGrid::Singularity>
 vtkFisheyeDisplacementGrid::ThinPlateSplineSingularities(const vtkFisheyeLensLandmarks& landmarks)
 {
-  // Ring landmarks: 5 px; border landmarks (which can carry large weights when the lens covers
-  // them): 12 px. Measured by TestFisheyeDisplacementGrid.
+  // Ring landmarks: 5 px. Border landmarks carry large weights only when the lens reaches
+  // them: 12 px for those within 20 px of the outer fixed ring, none for the others. Measured
+  // by TestFisheyeDisplacementGrid. The lens centre and px are read off the rings.
+  const double* east = landmarks.GetSource(24);
+  const double* west = landmarks.GetSource(28);
+  const double cu = 0.5 * (east[0] + west[0]);
+  const double cv = 0.5 * (east[1] + west[1]);
+  const auto distance = [&](int i)
+  { return std::hypot(landmarks.GetSource(i)[0] - cu, landmarks.GetSource(i)[1] - cv); };
+  const double farRing = distance(16);
+  const double px = (farRing - distance(8)) /
+    (vtkFisheyeLensLandmarks::FarRingOffsetPixels - vtkFisheyeLensLandmarks::NearRingOffsetPixels);
   std::vector<Singularity> singularities;
   for (int i = 0; i < vtkFisheyeLensLandmarks::NumberOfLandmarks; ++i)
   {
-    const double* s = landmarks.GetSource(i);
-    singularities.push_back(Singularity{ s[0], s[1], i < 8 ? 12.0 : 5.0 });
+    const double* p = landmarks.GetSource(i);
+    if (i >= 8)
+    {
+      singularities.push_back(Singularity{ p[0], p[1], 5.0 });
+    }
+    else if (distance(i) <= farRing + 20.0 * px)
+    {
+      singularities.push_back(Singularity{ p[0], p[1], 12.0 });
+    }
   }
   return singularities;
 }
@@ -180,18 +202,23 @@ void vtkFisheyeDisplacementGrid::BuildLevel(
   vtkFisheyeParallel::For(0, level.Nodes[1], threads, 8,
     [&](vtkIdType begin, vtkIdType end)
     {
+      const int nu = level.Nodes[0];
+      std::vector<double> u(nu), v(nu), pu(nu), pv(nu);
+      for (int ni = 0; ni < nu; ++ni)
+      {
+        u[ni] = frame.IndexToU(local[0] + level.Pixel0[0] + (ni - 1.0) * level.Step[0]);
+      }
       for (vtkIdType nj = begin; nj < end; ++nj)
       {
         const double pj = level.Pixel0[1] + (static_cast<double>(nj) - 1.0) * level.Step[1];
-        const double v = frame.IndexToV(local[2] + pj);
-        float* d = level.Displacement.data() + 2 * nj * level.Nodes[0];
-        for (int ni = 0; ni < level.Nodes[0]; ++ni)
+        std::fill(v.begin(), v.end(), frame.IndexToV(local[2] + pj));
+        mapping(nu, u.data(), v.data(), pu.data(), pv.data());
+        float* d = level.Displacement.data() + 2 * nj * nu;
+        for (int ni = 0; ni < nu; ++ni)
         {
           const double pi = level.Pixel0[0] + (ni - 1.0) * level.Step[0];
-          double out[2];
-          mapping(frame.IndexToU(local[0] + pi), v, out);
-          d[2 * ni] = static_cast<float>(frame.UToIndex(out[0]) - local[0] - pi);
-          d[2 * ni + 1] = static_cast<float>(frame.VToIndex(out[1]) - local[2] - pj);
+          d[2 * ni] = static_cast<float>(frame.UToIndex(pu[ni]) - local[0] - pi);
+          d[2 * ni + 1] = static_cast<float>(frame.VToIndex(pv[ni]) - local[2] - pj);
         }
       }
     });

@@ -35,8 +35,12 @@ class vtkFisheyeLensLandmarks;
 class FISHEYELENSFILTERS_EXPORT vtkFisheyeDisplacementGrid
 {
 public:
-  /** Sampling direction of a lens: out = where the output point (u, v) samples the input. */
-  using Mapping = std::function<void(double u, double v, double out[2])>;
+  /**
+   * Sampling direction of a lens, for n points: (outU[k], outV[k]) = where the output point
+   * (u[k], v[k]) samples the input.
+   */
+  using Mapping =
+    std::function<void(int n, const double* u, const double* v, double* outU, double* outV)>;
 
   /** A point (u, v) near which the mapping is evaluated exactly, within RadiusPixels px. */
   struct Singularity

@@ -410,8 +410,9 @@ int vtkFisheyeSliceFilter::RequestData(
     return 1;
   }
   vtkFisheyeDisplacementGrid grid;
-  grid.Build([&mapping](double u, double v, double out[2]) { mapping.Map(u, v, out); }, frame, cu,
-    cv, radius, vtkFisheyeDisplacementGrid::ThinPlateSplineSingularities(landmarks),
+  grid.Build([&mapping](int n, const double* u, const double* v, double* pu, double* pv)
+    { mapping.Map(n, u, v, pu, pv); },
+    frame, cu, cv, radius, vtkFisheyeDisplacementGrid::ThinPlateSplineSingularities(landmarks),
     this->NumberOfThreads);
 
   output->SetExtent(outExt);

@@ -1,5 +1,6 @@
 #include "vtkFisheyeThinPlateSplineMapping.h"
 
+#include "vtkFisheyeThinPlateSplineKernel.h"
 #include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkPoints.h"
@@ -123,20 +124,37 @@ bool vtkFisheyeThinPlateSplineMapping::SetLandmarks(const vtkFisheyeLensLandmark
 //------------------------------------------------------------------------------
 void vtkFisheyeThinPlateSplineMapping::Map(double u, double v, double out[2]) const
 {
-  const double x = (u - this->Offset[0]) * this->Scale;
-  const double y = (v - this->Offset[1]) * this->Scale;
-  double dx = this->Affine[0] + this->Affine[1] * x + this->Affine[2] * y;
-  double dy = this->Affine[3] + this->Affine[4] * x + this->Affine[5] * y;
-  for (int i = 0; i < this->Count; ++i)
+  this->Map(1, &u, &v, out, out + 1);
+}
+
+//------------------------------------------------------------------------------
+void vtkFisheyeThinPlateSplineMapping::Map(
+  int n, const double* u, const double* v, double* outU, double* outV) const
+{
+  constexpr int Block = 128;
+  double x[Block], y[Block], dx[Block], dy[Block];
+  const double* a = this->Affine;
+  for (int k0 = 0; k0 < n; k0 += Block)
   {
-    const double a = x - this->SourceU[i];
-    const double b = y - this->SourceV[i];
-    const double k = Kernel(a * a + b * b);
-    dx += k * this->WeightU[i];
-    dy += k * this->WeightV[i];
+    const int m = std::min(Block, n - k0);
+    for (int k = 0; k < m; ++k)
+    {
+      x[k] = (u[k0 + k] - this->Offset[0]) * this->Scale;
+      y[k] = (v[k0 + k] - this->Offset[1]) * this->Scale;
+      dx[k] = a[0] + a[1] * x[k] + a[2] * y[k];
+      dy[k] = a[3] + a[4] * x[k] + a[5] * y[k];
+    }
+    vtkFisheyeThinPlateSplineKernel::Accumulate(
+      this->Count, this->SourceU, this->SourceV, this->WeightU, this->WeightV, m, x, y, dx, dy);
+    for (int k = 0; k < m; ++k)
+    {
+      // Written after reading: the outputs may alias the inputs (Map(u, v, out)).
+      const double pu = u[k0 + k] + dx[k] / this->Scale;
+      const double pv = v[k0 + k] + dy[k] / this->Scale;
+      outU[k0 + k] = pu;
+      outV[k0 + k] = pv;
+    }
   }
-  out[0] = u + dx / this->Scale;
-  out[1] = v + dy / this->Scale;
 }
 
 //------------------------------------------------------------------------------

@@ -53,6 +53,11 @@ public:
   void Map(double u, double v, double out[2]) const;
 
   /**
+   * The same for n points at once (vectorised): (outU[k], outV[k]) = T(u[k], v[k]).
+   */
+  void Map(int n, const double* u, const double* v, double* outU, double* outV) const;
+
+  /**
    * The same spline as a vtkThinPlateSplineTransform (R2LogR, sigma 1) on landmarks at
    * (u, v, 0), e.g. for vtkImageReslice::SetResliceTransform. Built on first call.
    */

@@ -32,8 +32,9 @@ double MaxError(int nu, int nv, double su, double sv, double cuFraction, double 
   vtkFisheyeThinPlateSplineMapping mapping;
   mapping.SetLandmarks(lm);
   vtkFisheyeDisplacementGrid grid;
-  grid.Build([&](double u, double v, double out[2]) { mapping.Map(u, v, out); }, frame, cu, cv,
-    radiusPx * px, vtkFisheyeDisplacementGrid::ThinPlateSplineSingularities(lm), 0);
+  grid.Build([&mapping](int n, const double* u, const double* v, double* pu, double* pv)
+    { mapping.Map(n, u, v, pu, pv); },
+    frame, cu, cv, radiusPx * px, vtkFisheyeDisplacementGrid::ThinPlateSplineSingularities(lm), 0);
   nodes = grid.GetNumberOfNodes();
   std::vector<float> row(2 * static_cast<size_t>(nu));
   double worst = 0.0;
