@@ -222,11 +222,21 @@
         <Property name="SliceIndex" />
         <Property name="OutputMode" />
       </PropertyGroup>
-      <PropertyGroup label="Lens">
-        <Property name="LensEnabled" />
-        <Property name="Center" />
-        <Property name="Radius" />
-        <Property name="InnerRadius" />
+      <PropertyGroup label="Lens" panel_widget="InteractiveFisheyeLens">
+        <Property function="LensEnabled" name="LensEnabled" />
+        <Property function="Center" name="Center" />
+        <Property function="Radius" name="Radius" />
+        <Property function="InnerRadius" name="InnerRadius" />
+        <Property function="Input" name="Input" />
+        <Documentation>
+          The lens, with an interactive widget in the render view: drag inside the lens to move
+          it, drag its outline to change Radius and its inner ring to change Inner Radius; key O
+          toggles the lens at the cursor (it then follows the mouse), + / - change Radius and
+          Ctrl + / Ctrl - the magnification. The widget lies in the plane of Slice Orientation
+          and Slice Index.
+        </Documentation>
+      </PropertyGroup>
+      <PropertyGroup label="Sampling">
         <Property name="Interpolation" />
       </PropertyGroup>
 
@@ -234,5 +244,146 @@
         <ShowInMenu category="Fisheye Lens" />
       </Hints>
     </SourceProxy>
+  </ProxyGroup>
+  <!-- The interactive lens: the representation (drawing, picking), the widget (events) and the
+       ParaView widget representation that pairs them; pqFisheyeLensPropertyWidget creates it for
+       the filter's "Lens" property group. -->
+  <ProxyGroup name="3d_widget_representations">
+    <Proxy name="FisheyeLensRepresentation" class="vtkFisheyeLensRepresentation">
+      <Documentation>
+        Draws the fish-eye lens in its slice plane (orange outline at Radius, thinner ring at
+        Inner Radius, centre cross) and maps mouse motion to lens changes.
+      </Documentation>
+      <IntVectorProperty name="Visibility" command="SetVisibility"
+                         number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>Whether the widget's representation is drawn.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="PlaceWidget" command="PlaceWidget" argument_is_array="1"
+                            number_of_elements="6" default_values="none">
+        <DoubleRangeDomain name="range" />
+        <Documentation>
+          Image bounds to place the lens in: sets Image Bounds and centres the lens on the slice.
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="SliceOrientation" command="SetSliceOrientation"
+                         number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="XY" />
+          <Entry value="1" text="YZ" />
+          <Entry value="2" text="XZ" />
+        </EnumerationDomain>
+        <Documentation>Plane of the slice the lens lives in (the filter's Slice Orientation).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="SlicePosition" command="SetSlicePosition"
+                            number_of_elements="1" default_values="0">
+        <Documentation>
+          World coordinate of the slice plane along its normal (origin + Slice Index * spacing).
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="ImageBounds" command="SetImageBounds" argument_is_array="1"
+                            number_of_elements="6" default_values="0 1 0 1 0 1">
+        <Documentation>World bounds of the filter's input image; they give the slice frame.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="ImageSpacing" command="SetImageSpacing" argument_is_array="1"
+                            number_of_elements="3" default_values="1 1 1">
+        <Documentation>Spacing of the input image; the smaller in-plane spacing is the pixel size.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Center" command="SetCenter" argument_is_array="1"
+                            number_of_elements="3" default_values="0 0 0"
+                            information_property="CenterInfo">
+        <DoubleRangeDomain name="range" />
+        <Documentation>Lens centre in world coordinates.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="CenterInfo" command="GetCenter" information_only="1">
+        <SimpleDoubleInformationHelper />
+        <Documentation>The lens centre as the widget has it (after a drag or a key).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Radius" command="SetRadius"
+                            number_of_elements="1" default_values="80"
+                            information_property="RadiusInfo">
+        <DoubleRangeDomain name="range" />
+        <Documentation>Lens radius in world units.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="RadiusInfo" command="GetRadius" information_only="1">
+        <SimpleDoubleInformationHelper />
+        <Documentation>The lens radius as the widget has it.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="InnerRadius" command="SetInnerRadius"
+                            number_of_elements="1" default_values="70"
+                            information_property="InnerRadiusInfo">
+        <DoubleRangeDomain name="range" />
+        <Documentation>Inner radius in world units (smaller is stronger magnification).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="InnerRadiusInfo" command="GetInnerRadius" information_only="1">
+        <SimpleDoubleInformationHelper />
+        <Documentation>The inner radius as the widget has it.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="LensEnabled" command="SetLensVisibility"
+                         number_of_elements="1" default_values="1"
+                         information_property="LensEnabledInfo">
+        <BooleanDomain name="bool" />
+        <Documentation>Whether the lens is on (drawn and grabbable); key O toggles it.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="LensEnabledInfo" command="GetLensVisibility" information_only="1">
+        <SimpleIntInformationHelper />
+        <Documentation>Whether the lens is on, as the widget has it.</Documentation>
+      </IntVectorProperty>
+    </Proxy>
+  </ProxyGroup>
+
+  <ProxyGroup name="3d_widgets">
+    <Proxy name="FisheyeLensWidget" class="vtkFisheyeLensWidget"
+           base_proxygroup="3d_widgets" base_proxyname="WidgetBase">
+      <Documentation>
+        The lens' event handling: left drags, key O (follow-cursor toggle), + / - and
+        Ctrl + / Ctrl -.
+      </Documentation>
+      <IntVectorProperty name="FollowCursor" command="SetFollowCursor"
+                         number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Whether the lens follows the mouse without a button held (key O switches it).
+        </Documentation>
+      </IntVectorProperty>
+    </Proxy>
+  </ProxyGroup>
+
+  <ProxyGroup name="representations">
+    <NewWidgetRepresentationProxy name="FisheyeLensWidgetRepresentation"
+                                  class="vtk3DWidgetRepresentation">
+      <Documentation>The fish-eye lens widget as ParaView shows it in a render view.</Documentation>
+      <IntVectorProperty name="Enabled" command="SetEnabled"
+                         number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>Enable or disable the widget's interaction.</Documentation>
+      </IntVectorProperty>
+      <SubProxy>
+        <Proxy name="Prop" proxygroup="3d_widget_representations"
+               proxyname="FisheyeLensRepresentation" />
+        <ExposedProperties>
+          <Property name="Visibility" />
+          <Property name="PlaceWidget" />
+          <Property name="SliceOrientation" />
+          <Property name="SlicePosition" />
+          <Property name="ImageBounds" />
+          <Property name="ImageSpacing" />
+          <Property name="Center" />
+          <Property name="CenterInfo" />
+          <Property name="Radius" />
+          <Property name="RadiusInfo" />
+          <Property name="InnerRadius" />
+          <Property name="InnerRadiusInfo" />
+          <Property name="LensEnabled" />
+          <Property name="LensEnabledInfo" />
+        </ExposedProperties>
+      </SubProxy>
+      <SubProxy>
+        <Proxy name="Widget" proxygroup="3d_widgets" proxyname="FisheyeLensWidget" />
+        <ExposedProperties>
+          <Property name="FollowCursor" />
+        </ExposedProperties>
+      </SubProxy>
+    </NewWidgetRepresentationProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

@@ -1,0 +1,242 @@
+#include "pqFisheyeLensPropertyWidget.h"
+#include "ui_pqFisheyeLensPropertyWidget.h"
+
+#include "pqCoreUtilities.h"
+#include "vtkCommand.h"
+#include "vtkPVDataInformation.h"
+#include "vtkSMPropertyGroup.h"
+#include "vtkSMPropertyHelper.h"
+#include "vtkSMSourceProxy.h"
+#include "vtkSMUncheckedPropertyHelper.h"
+
+#include <QCoreApplication>
+#include <QLabel>
+#include <QtDebug>
+
+#include <algorithm>
+
+namespace
+{
+// Slice normal axis of a FisheyeSliceFilter SliceOrientation (XY: z, YZ: x, XZ: y).
+int NormalAxis(int orientation)
+{
+  switch (orientation)
+  {
+    case 1:
+      return 0;
+    case 2:
+      return 1;
+    default:
+      return 2;
+  }
+}
+
+}
+
+//-----------------------------------------------------------------------------
+pqFisheyeLensPropertyWidget::pqFisheyeLensPropertyWidget(
+  vtkSMProxy* smproxy, vtkSMPropertyGroup* smgroup, QWidget* parentObject)
+  : Superclass("representations", "FisheyeLensWidgetRepresentation", smproxy, smgroup, parentObject)
+{
+  Ui::FisheyeLensPropertyWidget ui;
+  ui.setupUi(this);
+
+  const char* changed = SIGNAL(textChangedAndEditingFinished());
+  if (vtkSMProperty* center = smgroup->GetProperty("Center"))
+  {
+    this->addPropertyLink(ui.centerX, "text2", changed, center, 0);
+    this->addPropertyLink(ui.centerY, "text2", changed, center, 1);
+    this->addPropertyLink(ui.centerZ, "text2", changed, center, 2);
+    this->labelAndTooltip(center, ui.centerLabel, { ui.centerX, ui.centerY, ui.centerZ });
+  }
+  else
+  {
+    qCritical("Missing required property for function 'Center'.");
+  }
+  if (vtkSMProperty* radius = smgroup->GetProperty("Radius"))
+  {
+    this->addPropertyLink(ui.radius, "text2", changed, radius);
+    this->labelAndTooltip(radius, ui.radiusLabel, { ui.radius });
+  }
+  else
+  {
+    qCritical("Missing required property for function 'Radius'.");
+  }
+  if (vtkSMProperty* inner = smgroup->GetProperty("InnerRadius"))
+  {
+    this->addPropertyLink(ui.innerRadius, "text2", changed, inner);
+    this->labelAndTooltip(inner, ui.innerRadiusLabel, { ui.innerRadius });
+  }
+  else
+  {
+    qCritical("Missing required property for function 'InnerRadius'.");
+  }
+  if (vtkSMProperty* enabled = smgroup->GetProperty("LensEnabled"))
+  {
+    this->addPropertyLink(ui.lensEnabled, "checked", SIGNAL(toggled(bool)), enabled);
+    ui.lensEnabled->setText(QCoreApplication::translate("ServerManagerXML", enabled->GetXMLLabel()));
+  }
+  else
+  {
+    ui.lensEnabled->hide();
+  }
+
+  this->ShowLens = ui.showLens;
+  this->connect(ui.showLens, SIGNAL(toggled(bool)), SLOT(setWidgetVisible(bool)));
+  ui.showLens->connect(this, SIGNAL(widgetVisibilityToggled(bool)), SLOT(setChecked(bool)));
+  this->setWidgetVisible(ui.showLens->isChecked());
+
+  this->connect(ui.recenter, SIGNAL(clicked()), SLOT(recenterOnSlice()));
+
+  // The slice plane follows the filter's SliceOrientation / SliceIndex (panel values too) and
+  // the input's geometry once the filter has data.
+  for (const char* name : { "SliceOrientation", "SliceIndex" })
+  {
+    if (vtkSMProperty* prop = smproxy->GetProperty(name))
+    {
+      pqCoreUtilities::connect(prop, vtkCommand::ModifiedEvent, this, SLOT(placeWidget()));
+      pqCoreUtilities::connect(
+        prop, vtkCommand::UncheckedPropertyModifiedEvent, this, SLOT(placeWidget()));
+    }
+  }
+  pqCoreUtilities::connect(smproxy, vtkCommand::UpdateDataEvent, this, SLOT(placeWidget()));
+  this->placeWidget();
+
+  this->followCursorIfRequested();
+}
+
+//-----------------------------------------------------------------------------
+pqFisheyeLensPropertyWidget::~pqFisheyeLensPropertyWidget() = default;
+
+//-----------------------------------------------------------------------------
+void pqFisheyeLensPropertyWidget::labelAndTooltip(
+  vtkSMProperty* prop, QLabel* label, std::initializer_list<QWidget*> fields)
+{
+  label->setText(QCoreApplication::translate("ServerManagerXML", prop->GetXMLLabel()));
+  const QString tooltip = this->getTooltip(prop);
+  label->setToolTip(tooltip);
+  for (QWidget* field : fields)
+  {
+    field->setToolTip(tooltip);
+  }
+}
+
+//-----------------------------------------------------------------------------
+bool pqFisheyeLensPropertyWidget::inputGeometry(
+  double bounds[6], double spacing[3], int extent[6]) const
+{
+  vtkSMSourceProxy* input = vtkSMSourceProxy::SafeDownCast(this->dataSource());
+  if (!input)
+  {
+    return false;
+  }
+  unsigned int port = 0;
+  if (vtkSMProperty* inputProp = this->proxy()->GetProperty("Input"))
+  {
+    port = vtkSMUncheckedPropertyHelper(inputProp).GetOutputPort();
+  }
+  vtkPVDataInformation* info = input->GetDataInformation(port);
+  if (!info || info->GetNumberOfPoints() == 0)
+  {
+    return false;
+  }
+  const double* b = info->GetBounds();
+  const int* e = info->GetExtent();
+  for (int i = 0; i < 3; ++i)
+  {
+    bounds[2 * i] = b[2 * i];
+    bounds[2 * i + 1] = b[2 * i + 1];
+    const int n = e[2 * i + 1] - e[2 * i];
+    extent[2 * i] = e[2 * i];
+    extent[2 * i + 1] = e[2 * i + 1];
+    spacing[i] = (n > 0 && b[2 * i + 1] > b[2 * i]) ? (b[2 * i + 1] - b[2 * i]) / n : 1.0;
+  }
+  return true;
+}
+
+//-----------------------------------------------------------------------------
+void pqFisheyeLensPropertyWidget::placeWidget()
+{
+  vtkSMProxy* filter = this->proxy();
+  vtkSMNewWidgetRepresentationProxy* wdgProxy = this->widgetProxy();
+  // The "Fisheye Lens" action asks for follow-cursor mode after this widget may exist already;
+  // it then updates the filter, which calls this.
+  this->followCursorIfRequested();
+  double bounds[6], spacing[3];
+  int extent[6];
+  if (!filter || !wdgProxy || !this->inputGeometry(bounds, spacing, extent))
+  {
+    return;
+  }
+  const int orientation = vtkSMUncheckedPropertyHelper(filter, "SliceOrientation").GetAsInt();
+  const int axis = NormalAxis(orientation);
+  // SliceIndex is a structured index of the input's extent (the filter clamps it likewise).
+  const int index = std::min(std::max(vtkSMUncheckedPropertyHelper(filter, "SliceIndex").GetAsInt(),
+                               extent[2 * axis]),
+    extent[2 * axis + 1]);
+  const double position = bounds[2 * axis] + (index - extent[2 * axis]) * spacing[axis];
+
+  vtkSMPropertyHelper(wdgProxy, "ImageBounds").Set(bounds, 6);
+  vtkSMPropertyHelper(wdgProxy, "ImageSpacing").Set(spacing, 3);
+  vtkSMPropertyHelper(wdgProxy, "SliceOrientation").Set(orientation);
+  vtkSMPropertyHelper(wdgProxy, "SlicePosition").Set(position);
+  // The representation moves the slice position when the orientation changes: always push the
+  // position after it, even when its value is the same as before.
+  wdgProxy->UpdateVTKObjects();
+  wdgProxy->GetProperty("SlicePosition")->Modified();
+  wdgProxy->UpdateVTKObjects();
+  this->render();
+}
+
+//-----------------------------------------------------------------------------
+void pqFisheyeLensPropertyWidget::followCursorIfRequested()
+{
+  vtkSMProxy* filter = this->proxy();
+  if (filter && filter->HasAnnotation(FollowCursorAnnotation()))
+  {
+    filter->RemoveAnnotation(FollowCursorAnnotation());
+    this->startFollowingCursor();
+  }
+}
+
+//-----------------------------------------------------------------------------
+void pqFisheyeLensPropertyWidget::startFollowingCursor()
+{
+  vtkSMNewWidgetRepresentationProxy* wdgProxy = this->widgetProxy();
+  vtkSMPropertyHelper(wdgProxy, "LensEnabled").Set(1);
+  vtkSMPropertyHelper(wdgProxy, "FollowCursor").Set(1);
+  wdgProxy->UpdateVTKObjects();
+  if (this->ShowLens)
+  {
+    this->ShowLens->setChecked(true);
+  }
+  this->render();
+}
+
+//-----------------------------------------------------------------------------
+void pqFisheyeLensPropertyWidget::recenterOnSlice()
+{
+  double bounds[6], spacing[3];
+  int extent[6];
+  if (!this->inputGeometry(bounds, spacing, extent))
+  {
+    return;
+  }
+  vtkSMNewWidgetRepresentationProxy* wdgProxy = this->widgetProxy();
+  double center[3];
+  vtkSMPropertyHelper(wdgProxy, "Center").Get(center, 3);
+  const int axis =
+    NormalAxis(vtkSMUncheckedPropertyHelper(this->proxy(), "SliceOrientation").GetAsInt());
+  for (int i = 0; i < 3; ++i)
+  {
+    if (i != axis)
+    {
+      center[i] = 0.5 * (bounds[2 * i] + bounds[2 * i + 1]);
+    }
+  }
+  vtkSMPropertyHelper(wdgProxy, "Center").Set(center, 3);
+  wdgProxy->UpdateVTKObjects();
+  Q_EMIT this->changeAvailable();
+  Q_EMIT this->changeFinished();
+  this->render();
+}

@@ -1,0 +1,78 @@
+/**
+ * @class   pqFisheyeLensPropertyWidget
+ * @brief   Properties-panel widget of FisheyeSliceFilter's "Lens" group, with the lens widget in
+ *          the render view.
+ *
+ * Created for `<PropertyGroup label="Lens" panel_widget="InteractiveFisheyeLens">`. The group's
+ * functions Center, Radius, InnerRadius and LensEnabled are linked to the widget proxy
+ * (FisheyeLensWidgetRepresentation) of the same names, Input is the data source. The panel shows
+ * numeric fields for Center, Radius and Inner Radius, a "Show lens" check box (the widget's
+ * visibility) and a "Re-centre on slice" button.
+ *
+ * The widget follows the filter's slice: its SliceOrientation is the filter's, its
+ * SlicePosition origin[n] + SliceIndex * spacing[n] along the slice normal n, and its image
+ * bounds and spacing are the input's; they are updated whenever SliceOrientation or SliceIndex
+ * change (also before Apply) and whenever the filter's data updates.
+ *
+ * A filter proxy carrying the annotation "FisheyeLens.FollowCursor" (set by the "Fisheye Lens"
+ * action) starts the widget in follow-cursor mode when the widget is created or placed (the
+ * action updates the filter after setting it); the annotation is then removed.
+ */
+
+#ifndef pqFisheyeLensPropertyWidget_h
+#define pqFisheyeLensPropertyWidget_h
+
+#include "pqInteractivePropertyWidget.h"
+
+#include <initializer_list>
+
+class QCheckBox;
+class QLabel;
+
+class pqFisheyeLensPropertyWidget : public pqInteractivePropertyWidget
+{
+  Q_OBJECT
+  typedef pqInteractivePropertyWidget Superclass;
+
+public:
+  pqFisheyeLensPropertyWidget(
+    vtkSMProxy* proxy, vtkSMPropertyGroup* smgroup, QWidget* parent = nullptr);
+  ~pqFisheyeLensPropertyWidget() override;
+
+  /**
+   * Annotation on the filter proxy asking a new panel widget for follow-cursor mode.
+   */
+  static const char* FollowCursorAnnotation() { return "FisheyeLens.FollowCursor"; }
+
+public Q_SLOTS:
+  /**
+   * Lens on and follow-cursor mode on (as key O does, without moving the lens).
+   */
+  void startFollowingCursor();
+
+  /**
+   * Put the lens centre in the middle of the slice (in-plane centre of the input's bounds).
+   */
+  void recenterOnSlice();
+
+protected Q_SLOTS:
+  /**
+   * Slice plane, image bounds and spacing from the filter and its input; the lens' own values
+   * (centre, radii) are not changed.
+   */
+  void placeWidget() override;
+
+private:
+  Q_DISABLE_COPY(pqFisheyeLensPropertyWidget)
+
+  // Follow-cursor mode if the filter carries FollowCursorAnnotation() (which is then removed).
+  void followCursorIfRequested();
+  // The input image's bounds, spacing and extent; false without data.
+  bool inputGeometry(double bounds[6], double spacing[3], int extent[6]) const;
+  // Label text and tooltips of the fields from a property's XML label and documentation.
+  void labelAndTooltip(vtkSMProperty* prop, QLabel* label, std::initializer_list<QWidget*> fields);
+
+  QCheckBox* ShowLens = nullptr;
+};
+
+#endif
