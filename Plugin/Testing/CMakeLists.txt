@@ -7,6 +7,7 @@
 #   Plugin.Python.Rendering                       view vs Data/Baseline/TestFisheyeRendering.png
 #   Plugin.XMLDocumentation                       every property documented, pvpython names
 #   Plugin.MainJob.Headless / Plugin.GUI.MainJobScene   the main job's scene, pvpython and GUI
+#   pv.FisheyeLens*                               XML GUI tests of the interactive lens (below)
 #
 # The rendering and GUI tests need an X display: scripts/test.sh runs ctest under xvfb-run.
 
@@ -89,3 +90,30 @@ set_tests_properties(Plugin.GUI.MainJobScene PROPERTIES
   FIXTURES_REQUIRED FisheyePhantomSmall LABELS "FisheyeLens;Plugin;GUI" TIMEOUT 300
   PASS_REGULAR_EXPRESSION "fisheye_gui: scene ready: FisheyeSliceFilter output extent \\[0, 199, 14, 14, 0, 199\\], 40000 points"
   FAIL_REGULAR_EXPRESSION "Traceback|ERR\\|")
+
+# ParaView XML GUI tests (pv.<Script>): the plugin loaded by the client, the phantom from the
+# test data directory ($PARAVIEW_DATA_ROOT), the view compared at the end with the committed
+# baseline Data/Baseline/<Script>.png (made with Mesa llvmpipe under Xvfb; a missing or different
+# baseline fails, the rendered image is then Testing/Temporary/<Script>.png).
+#
+#   pv.FisheyeLensRenderView   toolbar button, drag onto the showcase pore, + / - / Ctrl + keys,
+#                              panel values, Apply, Render View baseline
+set(_fisheye_gui_tests
+  FisheyeLensRenderView)
+set(_fisheye_gui_scripts)
+foreach (_fisheye_gui_test IN LISTS _fisheye_gui_tests)
+  set(${_fisheye_gui_test}_USES_DIRECT_DATA ON)
+  list(APPEND _fisheye_gui_scripts "${CMAKE_CURRENT_SOURCE_DIR}/XML/${_fisheye_gui_test}.xml")
+endforeach ()
+paraview_add_client_tests(
+  LOAD_PLUGIN FisheyeLens
+  PLUGIN_PATH "$<TARGET_FILE_DIR:FisheyeLens>"
+  BASELINE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/Data/Baseline"
+  DATA_DIRECTORY "${_fisheye_data}"
+  TEST_SCRIPTS ${_fisheye_gui_scripts})
+foreach (_fisheye_gui_test IN LISTS _fisheye_gui_tests)
+  set_tests_properties(pv.${_fisheye_gui_test} PROPERTIES
+    FIXTURES_REQUIRED FisheyePhantomSmall
+    LABELS "FisheyeLens;Plugin;GUI;Rendering"
+    TIMEOUT 300)
+endforeach ()
