@@ -2,13 +2,18 @@
 #include "pqFisheyeLensMenuActions.h"
 #include "pqFisheyeLensToolBarActions.h"
 
+#include "pqCoreUtilities.h"
 #include "pqFisheyeLensReaction.h"
+#include "pqProxyGroupMenuManager.h"
 
 #include <QAction>
+#include <QMainWindow>
+#include <QMenu>
+#include <QMenuBar>
 
 namespace
 {
-void AddFisheyeLensAction(QActionGroup* group)
+QAction* AddFisheyeLensAction(QActionGroup* group)
 {
   QAction* action = new QAction(QObject::tr("Fisheye Lens"), group);
   action->setObjectName("actionFisheyeLens");
@@ -17,6 +22,25 @@ void AddFisheyeLensAction(QActionGroup* group)
     "+/-: radius, Ctrl +/-: magnification)"));
   action->setStatusTip(action->toolTip());
   new pqFisheyeLensReaction(action);
+  return action;
+}
+
+// ParaView's Filters menu, nullptr without a main window.
+QMenu* FiltersMenu()
+{
+  QMainWindow* window = qobject_cast<QMainWindow*>(pqCoreUtilities::mainWidget());
+  if (!window)
+  {
+    return nullptr;
+  }
+  for (QAction* entry : window->menuBar()->actions())
+  {
+    if (entry->menu() && entry->text().remove('&') == "Filters")
+    {
+      return entry->menu();
+    }
+  }
+  return nullptr;
 }
 }
 
@@ -29,5 +53,19 @@ pqFisheyeLensToolBarActions::pqFisheyeLensToolBarActions(QObject* parent)
 pqFisheyeLensMenuActions::pqFisheyeLensMenuActions(QObject* parent)
   : QActionGroup(parent)
 {
-  AddFisheyeLensAction(this);
+  QAction* action = AddFisheyeLensAction(this);
+  // ParaView puts the group's actions into the Filters menu once, but the Filters menu's
+  // manager clears and rebuilds that menu whenever filter definitions change (a plugin load
+  // does that): append the action again after every rebuild.
+  QMenu* menu = FiltersMenu();
+  pqProxyGroupMenuManager* manager = menu
+    ? menu->findChild<pqProxyGroupMenuManager*>(QString(), Qt::FindDirectChildrenOnly)
+    : nullptr;
+  if (manager)
+  {
+    QObject::connect(manager, &pqProxyGroupMenuManager::menuPopulated, action, [menu, action]() {
+      menu->addSeparator();
+      menu->addAction(action);
+    });
+  }
 }

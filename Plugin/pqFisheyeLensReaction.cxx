@@ -64,6 +64,19 @@ int NormalAxis(int orientation)
 {
   return orientation == 1 ? 0 : (orientation == 2 ? 1 : 2);
 }
+
+// A Render View; not the Orthographic Slice View (also a pqRenderView), whose slice panes do
+// not show the filter's one-slice output.
+pqRenderView* LensView(pqView* view)
+{
+  pqRenderView* renderView = qobject_cast<pqRenderView*>(view);
+  if (!renderView ||
+    std::string(renderView->getViewProxy()->GetXMLName()) == "OrthographicSliceView")
+  {
+    return nullptr;
+  }
+  return renderView;
+}
 }
 
 //-----------------------------------------------------------------------------
@@ -85,7 +98,7 @@ void pqFisheyeLensReaction::updateEnableState()
 {
   pqActiveObjects& active = pqActiveObjects::instance();
   this->parentAction()->setEnabled(
-    IsImage(active.activePort()) && qobject_cast<pqRenderView*>(active.activeView()) != nullptr);
+    IsImage(active.activePort()) && LensView(active.activeView()) != nullptr);
 }
 
 //-----------------------------------------------------------------------------
@@ -93,10 +106,10 @@ bool pqFisheyeLensReaction::startLens()
 {
   pqActiveObjects& active = pqActiveObjects::instance();
   pqOutputPort* port = active.activePort();
-  pqRenderView* view = qobject_cast<pqRenderView*>(active.activeView());
+  pqRenderView* view = LensView(active.activeView());
   if (!IsImage(port) || !view)
   {
-    qWarning("Fisheye Lens needs an image source selected and a render view active.");
+    qWarning("Fisheye Lens needs an image source selected and a Render View active.");
     return false;
   }
   pqPipelineSource* input = port->getSource();
@@ -185,8 +198,7 @@ bool pqFisheyeLensReaction::startLens()
   vtkSMProxy* lensRepr = controller->Show(filterProxy, 0, viewProxy);
   if (lensRepr)
   {
-    if (lensRepr->GetProperty("Representation") &&
-      std::string(viewProxy->GetXMLName()) != "OrthogonalSliceView")
+    if (lensRepr->GetProperty("Representation"))
     {
       vtkSMRepresentationProxy::SetRepresentationType(lensRepr, "Slice");
     }
@@ -214,11 +226,8 @@ bool pqFisheyeLensReaction::startLens()
   controller->Hide(input->getSourceProxy(), port->getPortNumber(), viewProxy);
 
   // Look at the slice along its normal (XZ as the main job: along +y).
-  if (std::string(viewProxy->GetXMLName()) != "OrthogonalSliceView")
-  {
-    vtkSMPropertyHelper(viewProxy, "InteractionMode").Set(vtkPVRenderView::INTERACTION_MODE_2D);
-    viewProxy->UpdateVTKObjects();
-  }
+  vtkSMPropertyHelper(viewProxy, "InteractionMode").Set(vtkPVRenderView::INTERACTION_MODE_2D);
+  viewProxy->UpdateVTKObjects();
   switch (orientation)
   {
     case 1:

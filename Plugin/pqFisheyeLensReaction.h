@@ -2,13 +2,14 @@
  * @class   pqFisheyeLensReaction
  * @brief   "Fisheye Lens": one click from a selected image to the interactive lens.
  *
- * For the active source (its data must be an image), in the active render view (a Render View
- * or an Orthographic Slice View): creates FisheyeSliceFilter on it, on the slice the input shows
- * (its Slice representation's orientation and slice when it has one, else the plane across the
- * input's thinnest axis, middle slice), shows the filter's output as a Slice representation
- * coloured like the input (its coloured array, else its active point scalars; same lookup
- * table), hides the input in that view, looks at the slice with a 2D camera (Render View) and
- * makes the filter active so that its lens widget starts in follow-cursor mode. One undo step.
+ * For the active source (its data must be an image), in the active Render View (not an
+ * Orthographic Slice View: its slice panes do not show the filter's one-slice output): creates
+ * FisheyeSliceFilter on it, on the slice the input shows (its Slice representation's
+ * orientation and slice when it has one, else the plane across the input's thinnest axis,
+ * middle slice), shows the filter's output as a Slice representation coloured like the input
+ * (its coloured array, else its active point scalars; same lookup table), hides the input in
+ * that view, looks at the slice with a 2D camera and makes the filter active so that its lens
+ * widget starts in follow-cursor mode. One undo step.
  */
 
 #ifndef pqFisheyeLensReaction_h
@@ -26,7 +27,7 @@ public:
 
   /**
    * Start the lens on the active source in the active view; false (and a warning) when there is
-   * no image source or no render view.
+   * no image source or no Render View.
    */
   static bool startLens();
 
