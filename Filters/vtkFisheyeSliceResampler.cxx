@@ -217,7 +217,12 @@ void LinearScalarRow(const RawAccess<T>& a, const vtkFisheyeSliceResampler::Slic
     const Real v = v0 + fy * (v1 - v0);
     if (std::is_integral<T>::value)
     {
-      out[col * o.StrideU] = static_cast<T>(std::floor(v + Real(0.5)));
+      // Round half up without a floor() call (a library call on baseline x86-64): truncation
+      // is floor for v + 0.5 >= 0, else step down when truncation went up.
+      const Real h = v + Real(0.5);
+      long long t = static_cast<long long>(h);
+      t -= (static_cast<Real>(t) > h) ? 1 : 0;
+      out[col * o.StrideU] = static_cast<T>(t);
     }
     else
     {
