@@ -185,6 +185,15 @@ void pqFisheyeLensPropertyWidget::placeWidget()
   wdgProxy->UpdateVTKObjects();
   wdgProxy->GetProperty("SlicePosition")->Modified();
   wdgProxy->UpdateVTKObjects();
+  // On the old plane the representation replaced the Center's component along that plane's
+  // normal (a widget created with the default XY plane loses the z of a loaded state's Center):
+  // push the filter's Center again, in the new plane.
+  double center[3];
+  vtkSMUncheckedPropertyHelper(filter, "Center").Get(center, 3);
+  center[axis] = position;
+  vtkSMPropertyHelper(wdgProxy, "Center").Set(center, 3);
+  wdgProxy->GetProperty("Center")->Modified();
+  wdgProxy->UpdateVTKObjects();
   this->render();
 }
 

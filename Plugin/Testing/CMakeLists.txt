@@ -96,10 +96,13 @@ set_tests_properties(Plugin.GUI.MainJobScene PROPERTIES
 # baseline Data/Baseline/<Script>.png (made with Mesa llvmpipe under Xvfb; a missing or different
 # baseline fails, the rendered image is then Testing/Temporary/<Script>.png).
 #
-#   pv.FisheyeLensRenderView   toolbar button, drag onto the showcase pore, + / - / Ctrl + keys,
-#                              panel values, Apply, Render View baseline
+#   pv.FisheyeLensRenderView       toolbar button, drag onto the showcase pore, + / - / Ctrl +
+#                                  keys, panel values, Apply, Render View baseline
+#   pv.FisheyeLensStateRoundTrip   the same from the Filters menu entry, then .pvsm save, Delete
+#                                  All, load: panel values and view (lens widget) restored
 set(_fisheye_gui_tests
-  FisheyeLensRenderView)
+  FisheyeLensRenderView
+  FisheyeLensStateRoundTrip)
 set(_fisheye_gui_scripts)
 foreach (_fisheye_gui_test IN LISTS _fisheye_gui_tests)
   set(${_fisheye_gui_test}_USES_DIRECT_DATA ON)
@@ -117,3 +120,6 @@ foreach (_fisheye_gui_test IN LISTS _fisheye_gui_tests)
     LABELS "FisheyeLens;Plugin;GUI;Rendering"
     TIMEOUT 300)
 endforeach ()
+# The state file is written into the test directory ($PARAVIEW_TEST_ROOT).
+set_tests_properties(pv.FisheyeLensStateRoundTrip PROPERTIES
+  RESOURCE_LOCK FisheyeLensState.pvsm)
