@@ -1,9 +1,9 @@
 <?xml version="1.0" ?>
 <!-- pv.FisheyeLensStateRoundTrip: a .pvsm state restores the lens and its widget. Starts the
      lens from the Filters menu's "Fisheye Lens" entry on the small phantom, makes the same
-     drag and keys as pv.FisheyeLensRenderView, applies, saves the state, deletes everything (Edit > Delete All),
-     loads the state and checks the panel's values (the lens as saved). The test driver then
-     compares the view (the magnified pore and the lens widget) with
+     drag and keys as pv.FisheyeLensRenderView, applies, saves the state, deletes everything
+     (Edit > Delete All), loads the state and checks the panel's values (the lens as saved).
+     The test driver then compares the view (the magnified pore and the lens widget) with
      Data/Baseline/FisheyeLensStateRoundTrip.png. -->
 <pqevents>
   <pqevent object="pqClientMainWindow/menubar/menuTools" command="activate" arguments="actionTesting_Window_Size" />
