@@ -5,6 +5,7 @@
 #   Plugin.Python.Defaults                        defaults, output geometry, LensEnabled 0, input kept
 #   Plugin.Python.PoreMagnification.Small|Full    pore area factor vs an independent numpy TPS
 #   Plugin.Python.Rendering                       view vs Data/Baseline/TestFisheyeRendering.png
+#   Plugin.Python.WidgetProxies                   lens widget proxies, Lens group, widget -> filter
 #   Plugin.XMLDocumentation                       every property documented, pvpython names
 #   Plugin.MainJob.Headless / Plugin.GUI.MainJobScene   the main job's scene, pvpython and GUI
 #   pv.FisheyeLens*                               XML GUI tests of the interactive lens (below)
@@ -50,6 +51,10 @@ fisheye_add_pvpython_test(PoreMagnification.Small FisheyePhantomSmall
   "${_fisheye_py}/TestFisheyePoreMagnification.py" "${_fisheye_plugin}" "${_fisheye_small}")
 fisheye_add_pvpython_test(PoreMagnification.Full FisheyePhantomFull
   "${_fisheye_py}/TestFisheyePoreMagnification.py" "${_fisheye_plugin}" "${_fisheye_full}")
+
+# The lens widget's proxies, the Lens group, and a widget change reaching the filter.
+fisheye_add_pvpython_test(WidgetProxies FisheyePhantomSmall
+  "${_fisheye_py}/TestFisheyeWidgetProxies.py" "${_fisheye_plugin}" "${_fisheye_small}")
 
 # Rendering regression: a committed baseline made with Mesa llvmpipe under Xvfb. A missing or
 # different baseline fails; the rendered image is then Temporary/TestFisheyeRendering.png.
