@@ -105,9 +105,11 @@ set_tests_properties(Plugin.GUI.MainJobScene PROPERTIES
 #                                  keys, panel values, Apply, Render View baseline
 #   pv.FisheyeLensStateRoundTrip   the same from the Filters menu entry, then .pvsm save, Delete
 #                                  All, load: panel values and view (lens widget) restored
+#   pv.FisheyeLensPanel            Re-centre on slice and typed radii move the widget
 set(_fisheye_gui_tests
   FisheyeLensRenderView
-  FisheyeLensStateRoundTrip)
+  FisheyeLensStateRoundTrip
+  FisheyeLensPanel)
 set(_fisheye_gui_scripts)
 foreach (_fisheye_gui_test IN LISTS _fisheye_gui_tests)
   set(${_fisheye_gui_test}_USES_DIRECT_DATA ON)
