@@ -19,11 +19,13 @@ fi
 cmake --build "$build" -j"$(nproc)"
 
 # One X server for the whole run. xvfb-run -a picks a free display number starting at -n; a
-# random start keeps concurrent runs on one machine from racing for the same number.
+# random start keeps concurrent runs on one machine from racing for the same number. -noreset:
+# by default Xvfb resets when its last client disconnects, and a test connecting during that
+# reset fails with "bad X server connection" (seen between consecutive rendering tests).
 log="$build/Testing/Temporary/fisheye-test.log"
 mkdir -p "$(dirname "$log")"
 set +e
-(cd "$build" && xvfb-run -a -n $((100 + RANDOM % 800)) -s "-screen 0 1280x1024x24" \
+(cd "$build" && xvfb-run -a -n $((100 + RANDOM % 800)) -s "-screen 0 1280x1024x24 -noreset" \
   ctest --output-on-failure) 2>&1 | tee "$log"
 status=${PIPESTATUS[0]}
 set -e
