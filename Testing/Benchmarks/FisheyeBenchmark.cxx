@@ -135,7 +135,8 @@ int HardwareThreads()
 }
 
 /** fn(begin, end) over [0, n) on `threads` std::threads (the benchmark's own helpers). */
-void ParallelFor(std::int64_t n, int threads, const std::function<void(std::int64_t, std::int64_t)>& fn)
+void ParallelFor(
+  std::int64_t n, int threads, const std::function<void(std::int64_t, std::int64_t)>& fn)
 {
   threads = static_cast<int>(std::max<std::int64_t>(1, std::min<std::int64_t>(threads, n)));
   if (threads == 1)
@@ -383,7 +384,8 @@ bool ParseOptions(int argc, char* argv[], Options& o)
   for (int a = 1; a < argc; ++a)
   {
     const std::string arg = argv[a];
-    auto value = [&](std::string& v) {
+    auto value = [&](std::string& v)
+    {
       if (a + 1 >= argc)
       {
         std::cerr << arg << " needs a value\n";
@@ -549,9 +551,9 @@ double CTPattern(double x, double y)
   v += 9000.0 * std::exp(-d * d / (2.0 * 3.0 * 3.0));
   const double cx = std::floor(x / 64.0);
   const double cy = std::floor(y / 64.0);
-  const std::uint64_t h = SplitMix64(static_cast<std::uint64_t>(static_cast<std::int64_t>(cx)) *
-      0x100000001B3ull ^
-    static_cast<std::uint64_t>(static_cast<std::int64_t>(cy)));
+  const std::uint64_t h =
+    SplitMix64(static_cast<std::uint64_t>(static_cast<std::int64_t>(cx)) * 0x100000001B3ull ^
+      static_cast<std::uint64_t>(static_cast<std::int64_t>(cy)));
   const double h1 = (h & 0xFFFF) / 65535.0;
   const double h2 = ((h >> 16) & 0xFFFF) / 65535.0;
   const double h3 = ((h >> 32) & 0xFFFF) / 65535.0;
@@ -589,24 +591,26 @@ vtkSmartPointer<vtkImageData> MakeCTSlice(int n, double spacing, int vtkType)
   vtkDataArray* scalars = image->GetPointData()->GetScalars();
   scalars->SetName("CT");
   void* ptr = scalars->GetVoidPointer(0);
-  ParallelFor(n, HardwareThreads(), [&](std::int64_t j0, std::int64_t j1) {
-    for (std::int64_t j = j0; j < j1; ++j)
+  ParallelFor(n, HardwareThreads(),
+    [&](std::int64_t j0, std::int64_t j1)
     {
-      for (int i = 0; i < n; ++i)
+      for (std::int64_t j = j0; j < j1; ++j)
       {
-        const double v = CTPattern(i, static_cast<double>(j));
-        const std::int64_t id = j * n + i;
-        if (vtkType == VTK_FLOAT)
+        for (int i = 0; i < n; ++i)
         {
-          static_cast<float*>(ptr)[id] = static_cast<float>(v);
-        }
-        else
-        {
-          static_cast<std::uint16_t*>(ptr)[id] = static_cast<std::uint16_t>(std::lround(v));
+          const double v = CTPattern(i, static_cast<double>(j));
+          const std::int64_t id = j * n + i;
+          if (vtkType == VTK_FLOAT)
+          {
+            static_cast<float*>(ptr)[id] = static_cast<float>(v);
+          }
+          else
+          {
+            static_cast<std::uint16_t*>(ptr)[id] = static_cast<std::uint16_t>(std::lround(v));
+          }
         }
       }
-    }
-  });
+    });
   return image;
 }
 
@@ -617,16 +621,18 @@ vtkSmartPointer<vtkImageData> MakeRampSlice(int n, double spacing)
   vtkDataArray* scalars = image->GetPointData()->GetScalars();
   scalars->SetName("ij");
   double* p = static_cast<double*>(scalars->GetVoidPointer(0));
-  ParallelFor(n, HardwareThreads(), [&](std::int64_t j0, std::int64_t j1) {
-    for (std::int64_t j = j0; j < j1; ++j)
+  ParallelFor(n, HardwareThreads(),
+    [&](std::int64_t j0, std::int64_t j1)
     {
-      for (int i = 0; i < n; ++i)
+      for (std::int64_t j = j0; j < j1; ++j)
       {
-        p[2 * (j * n + i)] = i;
-        p[2 * (j * n + i) + 1] = static_cast<double>(j);
+        for (int i = 0; i < n; ++i)
+        {
+          p[2 * (j * n + i)] = i;
+          p[2 * (j * n + i) + 1] = static_cast<double>(j);
+        }
       }
-    }
-  });
+    });
   return image;
 }
 
@@ -672,12 +678,12 @@ bool CheckSliceOutput(vtkImageData* out, int n, int components, const std::strin
 //==============================================================================
 struct Lens
 {
-  int N = 0;             // slice size (pixels per side)
-  double Spacing = 1.0;  // world units per pixel
+  int N = 0;            // slice size (pixels per side)
+  double Spacing = 1.0; // world units per pixel
   double Origin[3] = { 0, 0, 0 };
-  double RadiusPx = 80;  // thesis default R = min(80 px, 0.4 L)
-  double InnerPx = 70;   // Ri = R * 70 / 80
-  double CenterI = 0;    // lens centre at move 0, index units (the slice centre)
+  double RadiusPx = 80; // thesis default R = min(80 px, 0.4 L)
+  double InnerPx = 70;  // Ri = R * 70 / 80
+  double CenterI = 0;   // lens centre at move 0, index units (the slice centre)
   double CenterJ = 0;
 
   Lens(int n, double spacing)
@@ -861,34 +867,36 @@ Stats TimeThesis(const Options& o, vtkImageData* image, const Lens& lens, int th
   const int components = image->GetNumberOfScalarComponents();
   const int errorsBefore = Messages->Errors;
   bool failed = false;
-  Stats s = RunMoves(o, [&](int k) -> double {
-    if (failed)
+  Stats s = RunMoves(o,
+    [&](int k) -> double
     {
-      return -1.0;
-    }
-    double c[3];
-    lens.MoveCenterWorld(k, c);
-    const Clock::time_point start = Clock::now();
-    landmarks.Compute(frame, c[0], c[1], lens.Radius(), lens.InnerRadius());
-    mapping.SetLandmarks(landmarks);
-    // GetTransform() after every SetLandmarks(): the mapping may hand out a new (re-solved)
-    // vtkThinPlateSplineTransform per lens change rather than update the same one.
-    reslice->SetResliceTransform(mapping.GetTransform());
-    reslice->Modified();
-    reslice->Update();
-    const double ms = MsSince(start);
-    if (!CheckSliceOutput(reslice->GetOutput(), lens.N, components, what))
-    {
-      failed = true;
-      return -1.0;
-    }
-    if (k == 0 && firstOutput)
-    {
-      *firstOutput = vtkSmartPointer<vtkImageData>::New();
-      (*firstOutput)->DeepCopy(reslice->GetOutput());
-    }
-    return ms;
-  });
+      if (failed)
+      {
+        return -1.0;
+      }
+      double c[3];
+      lens.MoveCenterWorld(k, c);
+      const Clock::time_point start = Clock::now();
+      landmarks.Compute(frame, c[0], c[1], lens.Radius(), lens.InnerRadius());
+      mapping.SetLandmarks(landmarks);
+      // GetTransform() after every SetLandmarks(): the mapping may hand out a new (re-solved)
+      // vtkThinPlateSplineTransform per lens change rather than update the same one.
+      reslice->SetResliceTransform(mapping.GetTransform());
+      reslice->Modified();
+      reslice->Update();
+      const double ms = MsSince(start);
+      if (!CheckSliceOutput(reslice->GetOutput(), lens.N, components, what))
+      {
+        failed = true;
+        return -1.0;
+      }
+      if (k == 0 && firstOutput)
+      {
+        *firstOutput = vtkSmartPointer<vtkImageData>::New();
+        (*firstOutput)->DeepCopy(reslice->GetOutput());
+      }
+      return ms;
+    });
   if (Messages->Errors != errorsBefore)
   {
     Fail(what + ": VTK reported errors");
@@ -924,33 +932,35 @@ Stats TimeFilter(const Options& o, vtkImageData* image, const Lens& lens, int th
   const int components = image->GetNumberOfScalarComponents();
   const int errorsBefore = Messages->Errors;
   bool failed = false;
-  Stats s = RunMoves(o, [&](int k) -> double {
-    if (failed)
+  Stats s = RunMoves(o,
+    [&](int k) -> double
     {
-      return -1.0;
-    }
-    double c[3];
-    lens.MoveCenterWorld(k, c);
-    const Clock::time_point start = Clock::now();
-    filter->SetCenter(c[0], c[1], c[2]);
-    filter->Update();
-    const double ms = MsSince(start);
-    if (!CheckSliceOutput(filter->GetOutput(), lens.N, components, what))
-    {
-      failed = true;
-      return -1.0;
-    }
-    if (k == 0 && firstOutput)
-    {
-      *firstOutput = vtkSmartPointer<vtkImageData>::New();
-      (*firstOutput)->DeepCopy(filter->GetOutput());
-    }
-    return ms;
-  });
+      if (failed)
+      {
+        return -1.0;
+      }
+      double c[3];
+      lens.MoveCenterWorld(k, c);
+      const Clock::time_point start = Clock::now();
+      filter->SetCenter(c[0], c[1], c[2]);
+      filter->Update();
+      const double ms = MsSince(start);
+      if (!CheckSliceOutput(filter->GetOutput(), lens.N, components, what))
+      {
+        failed = true;
+        return -1.0;
+      }
+      if (k == 0 && firstOutput)
+      {
+        *firstOutput = vtkSmartPointer<vtkImageData>::New();
+        (*firstOutput)->DeepCopy(filter->GetOutput());
+      }
+      return ms;
+    });
   if (shallow && !failed)
   {
-    *shallow = filter->GetOutput()->GetPointData()->GetScalars() ==
-      image->GetPointData()->GetScalars();
+    *shallow =
+      filter->GetOutput()->GetPointData()->GetScalars() == image->GetPointData()->GetScalars();
   }
   if (Messages->Errors != errorsBefore)
   {
@@ -970,22 +980,24 @@ Stats TimeIdentityReslice(const Options& o, vtkImageData* image, const Lens& len
   const int components = image->GetNumberOfScalarComponents();
   const int errorsBefore = Messages->Errors;
   bool failed = false;
-  Stats s = RunMoves(o, [&](int) -> double {
-    if (failed)
+  Stats s = RunMoves(o,
+    [&](int) -> double
     {
-      return -1.0;
-    }
-    const Clock::time_point start = Clock::now();
-    reslice->Modified();
-    reslice->Update();
-    const double ms = MsSince(start);
-    if (!CheckSliceOutput(reslice->GetOutput(), lens.N, components, what))
-    {
-      failed = true;
-      return -1.0;
-    }
-    return ms;
-  });
+      if (failed)
+      {
+        return -1.0;
+      }
+      const Clock::time_point start = Clock::now();
+      reslice->Modified();
+      reslice->Update();
+      const double ms = MsSince(start);
+      if (!CheckSliceOutput(reslice->GetOutput(), lens.N, components, what))
+      {
+        failed = true;
+        return -1.0;
+      }
+      return ms;
+    });
   if (Messages->Errors != errorsBefore)
   {
     Fail(what + ": VTK reported errors");
@@ -1001,13 +1013,15 @@ Stats TimeMemcpy(const Options& o, vtkImageData* image)
   std::vector<unsigned char> dst(bytes, 1);
   const void* src = s->GetVoidPointer(0);
   volatile unsigned char sink = 0;
-  Stats r = RunMoves(o, [&](int) -> double {
-    const Clock::time_point start = Clock::now();
-    std::memcpy(dst.data(), src, bytes);
-    const double ms = MsSince(start);
-    sink = sink + dst[bytes / 2];
-    return ms;
-  });
+  Stats r = RunMoves(o,
+    [&](int) -> double
+    {
+      const Clock::time_point start = Clock::now();
+      std::memcpy(dst.data(), src, bytes);
+      const double ms = MsSince(start);
+      sink = sink + dst[bytes / 2];
+      return ms;
+    });
   (void)sink;
   return r;
 }
@@ -1017,22 +1031,24 @@ Stats TimeDeepCopy(const Options& o, vtkImageData* image, const Lens& lens, cons
 {
   const int components = image->GetNumberOfScalarComponents();
   bool failed = false;
-  return RunMoves(o, [&](int) -> double {
-    if (failed)
+  return RunMoves(o,
+    [&](int) -> double
     {
-      return -1.0;
-    }
-    const Clock::time_point start = Clock::now();
-    vtkNew<vtkImageData> copy;
-    copy->DeepCopy(image);
-    const double ms = MsSince(start);
-    if (!CheckSliceOutput(copy, lens.N, components, what))
-    {
-      failed = true;
-      return -1.0;
-    }
-    return ms;
-  });
+      if (failed)
+      {
+        return -1.0;
+      }
+      const Clock::time_point start = Clock::now();
+      vtkNew<vtkImageData> copy;
+      copy->DeepCopy(image);
+      const double ms = MsSince(start);
+      if (!CheckSliceOutput(copy, lens.N, components, what))
+      {
+        failed = true;
+        return -1.0;
+      }
+      return ms;
+    });
 }
 
 //==============================================================================
@@ -1053,7 +1069,7 @@ struct Accuracy
   std::int64_t MovedOutsideRFilter = 0;
   double MaxDispFarExact = 0; // at > 2R from the centre
   double MaxDispFarFilter = 0;
-  std::int64_t Far = 0;     // pixels at > 2R from the centre
+  std::int64_t Far = 0;    // pixels at > 2R from the centre
   double MaxDispExact = 0; // anywhere (sanity: the lens does something)
   double FilterMs = NAN;
   // The thesis method's own spline: max and mean |vtkThinPlateSplineTransform - Map| over the
@@ -1127,72 +1143,73 @@ Accuracy MeasureAccuracy(const Options& o, vtkImageData* ramp, const Lens& lens,
   struct Partial
   {
     std::int64_t Pixels = 0, Excluded = 0, OutsideR = 0, MovedExact = 0, MovedFilter = 0, Far = 0;
-    double Max = -1, Sum = 0, FarExact = 0, FarFilter = 0, DispExact = 0, Thesis = 0,
-           ThesisSum = 0;
+    double Max = -1, Sum = 0, FarExact = 0, FarFilter = 0, DispExact = 0, Thesis = 0, ThesisSum = 0;
     int MaxI = -1, MaxJ = -1;
   };
   std::vector<Partial> parts(threads);
   std::atomic<int> nextPart{ 0 };
   const double r = lens.RadiusPx;
-  ParallelFor(n, threads, [&](std::int64_t j0, std::int64_t j1) {
-    Partial& p = parts[nextPart++];
-    for (std::int64_t j = j0; j < j1; ++j)
+  ParallelFor(n, threads,
+    [&](std::int64_t j0, std::int64_t j1)
     {
-      const double v = frame.IndexToV(static_cast<double>(j));
-      for (int i = 0; i < n; ++i)
+      Partial& p = parts[nextPart++];
+      for (std::int64_t j = j0; j < j1; ++j)
       {
-        double t[2];
-        mapping.Map(frame.IndexToU(i), v, t);
-        const double ei = frame.UToIndex(t[0]);
-        const double ej = frame.VToIndex(t[1]);
-        if (!(ei >= 0.0 && ei <= n - 1 && ej >= 0.0 && ej <= n - 1))
+        const double v = frame.IndexToV(static_cast<double>(j));
+        for (int i = 0; i < n; ++i)
         {
-          ++p.Excluded;
-          continue;
-        }
-        const std::int64_t id = j * n + i;
-        if (interior && ei >= 1.0 && ei <= n - 2 && ej >= 1.0 && ej <= n - 2)
-        {
-          (*interior)[id] = 1;
-        }
-        const double fi = fp[2 * id];
-        const double fj = fp[2 * id + 1];
-        const double err = std::hypot(fi - ei, fj - ej);
-        ++p.Pixels;
-        p.Sum += err;
-        if (!(err <= p.Max)) // NaN counts as the worst
-        {
-          p.Max = std::isnan(err) ? INFINITY : err;
-          p.MaxI = i;
-          p.MaxJ = static_cast<int>(j);
-        }
-        const double dc = std::hypot(i - ci, j - cj);
-        const double dExact = std::hypot(ei - i, ej - static_cast<double>(j));
-        const double dFilter = std::hypot(fi - i, fj - static_cast<double>(j));
-        p.DispExact = std::max(p.DispExact, dExact);
-        if (dc > r)
-        {
-          ++p.OutsideR;
-          p.MovedExact += dExact > 0.05;
-          p.MovedFilter += dFilter > 0.05;
-        }
-        {
-          const double world[3] = { frame.IndexToU(i), v, 0.0 };
-          double tw[3];
-          thesisTps->InternalTransformPoint(world, tw);
-          const double dev = std::hypot(frame.UToIndex(tw[0]) - ei, frame.VToIndex(tw[1]) - ej);
-          p.Thesis = std::max(p.Thesis, dev);
-          p.ThesisSum += dev;
-        }
-        if (dc > 2.0 * r)
-        {
-          ++p.Far;
-          p.FarExact = std::max(p.FarExact, dExact);
-          p.FarFilter = std::max(p.FarFilter, dFilter);
+          double t[2];
+          mapping.Map(frame.IndexToU(i), v, t);
+          const double ei = frame.UToIndex(t[0]);
+          const double ej = frame.VToIndex(t[1]);
+          if (!(ei >= 0.0 && ei <= n - 1 && ej >= 0.0 && ej <= n - 1))
+          {
+            ++p.Excluded;
+            continue;
+          }
+          const std::int64_t id = j * n + i;
+          if (interior && ei >= 1.0 && ei <= n - 2 && ej >= 1.0 && ej <= n - 2)
+          {
+            (*interior)[id] = 1;
+          }
+          const double fi = fp[2 * id];
+          const double fj = fp[2 * id + 1];
+          const double err = std::hypot(fi - ei, fj - ej);
+          ++p.Pixels;
+          p.Sum += err;
+          if (!(err <= p.Max)) // NaN counts as the worst
+          {
+            p.Max = std::isnan(err) ? INFINITY : err;
+            p.MaxI = i;
+            p.MaxJ = static_cast<int>(j);
+          }
+          const double dc = std::hypot(i - ci, j - cj);
+          const double dExact = std::hypot(ei - i, ej - static_cast<double>(j));
+          const double dFilter = std::hypot(fi - i, fj - static_cast<double>(j));
+          p.DispExact = std::max(p.DispExact, dExact);
+          if (dc > r)
+          {
+            ++p.OutsideR;
+            p.MovedExact += dExact > 0.05;
+            p.MovedFilter += dFilter > 0.05;
+          }
+          {
+            const double world[3] = { frame.IndexToU(i), v, 0.0 };
+            double tw[3];
+            thesisTps->InternalTransformPoint(world, tw);
+            const double dev = std::hypot(frame.UToIndex(tw[0]) - ei, frame.VToIndex(tw[1]) - ej);
+            p.Thesis = std::max(p.Thesis, dev);
+            p.ThesisSum += dev;
+          }
+          if (dc > 2.0 * r)
+          {
+            ++p.Far;
+            p.FarExact = std::max(p.FarExact, dExact);
+            p.FarFilter = std::max(p.FarFilter, dFilter);
+          }
         }
       }
-    }
-  });
+    });
   double sum = 0, thesisMax = 0, thesisSum = 0;
   acc.MaxError = -1;
   for (const Partial& p : parts)
@@ -1335,28 +1352,33 @@ MemoryResult RunMemoryCheck(const Options& o)
     std::uint16_t* v = voxelsArray->GetPointer(0);
     // One CT-like base slice, shifted cyclically along x by 3 px per z (cheap and deterministic).
     std::vector<std::uint16_t> base(static_cast<std::size_t>(nx) * ny);
-    ParallelFor(ny, HardwareThreads(), [&](std::int64_t j0, std::int64_t j1) {
-      for (std::int64_t j = j0; j < j1; ++j)
+    ParallelFor(ny, HardwareThreads(),
+      [&](std::int64_t j0, std::int64_t j1)
       {
-        for (int i = 0; i < nx; ++i)
+        for (std::int64_t j = j0; j < j1; ++j)
         {
-          base[j * nx + i] = static_cast<std::uint16_t>(std::lround(CTPattern(i, static_cast<double>(j))));
+          for (int i = 0; i < nx; ++i)
+          {
+            base[j * nx + i] =
+              static_cast<std::uint16_t>(std::lround(CTPattern(i, static_cast<double>(j))));
+          }
         }
-      }
-    });
-    ParallelFor(nz, HardwareThreads(), [&](std::int64_t z0, std::int64_t z1) {
-      for (std::int64_t z = z0; z < z1; ++z)
+      });
+    ParallelFor(nz, HardwareThreads(),
+      [&](std::int64_t z0, std::int64_t z1)
       {
-        const int shift = static_cast<int>((3 * z) % nx);
-        for (int j = 0; j < ny; ++j)
+        for (std::int64_t z = z0; z < z1; ++z)
         {
-          std::uint16_t* row = v + (z * ny + j) * nx;
-          const std::uint16_t* src = base.data() + static_cast<std::size_t>(j) * nx;
-          std::memcpy(row, src + shift, sizeof(std::uint16_t) * (nx - shift));
-          std::memcpy(row + (nx - shift), src, sizeof(std::uint16_t) * shift);
+          const int shift = static_cast<int>((3 * z) % nx);
+          for (int j = 0; j < ny; ++j)
+          {
+            std::uint16_t* row = v + (z * ny + j) * nx;
+            const std::uint16_t* src = base.data() + static_cast<std::size_t>(j) * nx;
+            std::memcpy(row, src + shift, sizeof(std::uint16_t) * (nx - shift));
+            std::memcpy(row + (nx - shift), src, sizeof(std::uint16_t) * shift);
+          }
         }
-      }
-    });
+      });
     volume->GetPointData()->SetScalars(voxelsArray);
   }
   m.FillMs = MsSince(start);
@@ -1502,9 +1524,8 @@ int main(int argc, char* argv[])
   const bool haveStdThread = std::string(vtkSMPTools::GetBackend()) == "STDThread";
   vtkSMPTools::SetBackend(defaultBackend.c_str());
 
-  auto progress = [&](const std::string& what) {
-    std::cerr << "[" << Fmt("%7.1f", MsSince(runStart) / 1000.0) << " s] " << what << std::endl;
-  };
+  auto progress = [&](const std::string& what)
+  { std::cerr << "[" << Fmt("%7.1f", MsSince(runStart) / 1000.0) << " s] " << what << std::endl; };
 
   // ---- Memory (first, so that the peak RSS is not polluted by the slice benchmarks) ----
   MemoryResult memory;
@@ -1577,8 +1598,8 @@ int main(int argc, char* argv[])
           TimeIdentityReslice(o, slice, lens, threads, thesisMode, "identity reslice " + label);
         cell.Memcpy = TimeMemcpy(o, slice);
         cell.DeepCopy = TimeDeepCopy(o, slice, lens, "DeepCopy " + label);
-        cell.Disabled = TimeFilter(o, slice, lens, threads, false, "LensEnabled=0 " + label,
-          nullptr, &cell.Shallow);
+        cell.Disabled = TimeFilter(
+          o, slice, lens, threads, false, "LensEnabled=0 " + label, nullptr, &cell.Shallow);
       }
     }
     if (thesisFirst && filterFirst)
@@ -1619,8 +1640,8 @@ int main(int argc, char* argv[])
 #else
     os << "  compiler:       unknown\n";
 #endif
-    os << "  build type:     " << FISHEYE_BENCHMARK_BUILD_TYPE << " (flags: " << FISHEYE_BENCHMARK_CXX_FLAGS
-       << ")\n";
+    os << "  build type:     " << FISHEYE_BENCHMARK_BUILD_TYPE
+       << " (flags: " << FISHEYE_BENCHMARK_CXX_FLAGS << ")\n";
     os << "  VTK:            " << vtkVersion::GetVTKVersion() << " (ParaView's bundled VTK)\n";
     os << "  VTK threading at startup: vtkSMPTools backend " << defaultBackend
        << ", vtkMultiThreader global maximum " << defaultGlobalMax
@@ -1636,7 +1657,8 @@ int main(int argc, char* argv[])
     SliceOrigin(o.Spacing, o3);
     os << "Set-up\n";
     os << "  slices: XY, extent z = 0, spacing " << o.Spacing << ", origin (" << o3[0] << ", "
-       << o3[1] << ", " << o3[2] << "), smooth CT-like pattern (deterministic), float32 and uint16\n";
+       << o3[1] << ", " << o3[2]
+       << "), smooth CT-like pattern (deterministic), float32 and uint16\n";
     os << "  lens: thesis TPS (32 landmarks, R2LogR, sigma 1), R = min(80 px, 0.4 L) = 80 px and"
           " Ri = 70 px from 512^2 up (filter default), linear interpolation\n";
     os << "  moves: move 0 = the lens placed at the slice centre (warm-up, not counted), then the"
@@ -1644,7 +1666,7 @@ int main(int argc, char* argv[])
           "         at most "
        << o.Moves << " moves per cell"
        << (o.Adaptive ? ", cut after " + Fmt("%.1f", o.CellBudgetMs / 1000.0) +
-             " s per cell; '*' = the first update alone took longer and is the only sample"
+                " s per cell; '*' = the first update alone took longer and is the only sample"
                       : std::string(" (not adaptive)"))
        << "\n";
     os << "  thesis: vtkImageReslice linear, SetResliceTransform(vtkFisheyeThinPlateSplineMapping::"
@@ -1657,7 +1679,8 @@ int main(int argc, char* argv[])
          << " ms per move)";
     }
     os << "; 1 thread: SetNumberOfThreads(1)\n";
-    os << "  filter: vtkFisheyeSliceFilter, Slice mode, SetCenter + Update per move, SetNumberOfThreads("
+    os << "  filter: vtkFisheyeSliceFilter, Slice mode, SetCenter + Update per move, "
+          "SetNumberOfThreads("
           "1 or 0 = all), under "
        << (o.LiftCapsForFilter
               ? "LIFTED caps (STDThread backend, vtkMultiThreader cap 0) (--lift-caps-for-filter)"
@@ -1757,7 +1780,8 @@ int main(int argc, char* argv[])
 
   // ---- Accuracy ----
   {
-    os << "Accuracy of the filter vs the exact per-pixel TPS (vtkFisheyeThinPlateSplineMapping::Map)\n"
+    os << "Accuracy of the filter vs the exact per-pixel TPS "
+          "(vtkFisheyeThinPlateSplineMapping::Map)\n"
           "  2-component float64 coordinate ramp (i, j), linear interpolation, all threads: the"
           " output is the position each pixel sampled; error = |sampled - exact| in px (index "
           "units);\n"
@@ -1770,8 +1794,7 @@ int main(int argc, char* argv[])
     const std::string head = Pad("size", 10, true) + Pad("lens", 11, true) +
       Pad("centre (i,j) px", 18, true) + Pad("compared", 10) + Pad("excluded", 10) +
       Pad("max err px", 12) + Pad("mean err px", 13) + Pad("max at (i,j)", 15) +
-      Pad("<= 0.05 px", 12) + Pad("filter ms", 11) + Pad("thesis TPS max", 16) +
-      Pad("mean", 10);
+      Pad("<= 0.05 px", 12) + Pad("filter ms", 11) + Pad("thesis TPS max", 16) + Pad("mean", 10);
     os << head << "\n" << std::string(head.size(), '-') << "\n";
     for (int n : o.Sizes)
     {
@@ -1783,16 +1806,15 @@ int main(int argc, char* argv[])
            << Pad(Fmt("%.5f", a.MaxError), 12) << Pad(Fmt("%.2e", a.MeanError), 13)
            << Pad("(" + std::to_string(a.MaxI) + "," + std::to_string(a.MaxJ) + ")", 15)
            << Pad(a.Ok ? (a.MaxError <= 0.05 ? "yes" : "NO") : "-", 12) << Pad(Ms(a.FilterMs), 11)
-           << Pad(Fmt("%.5f", a.ThesisMaxDeviation), 16) << Pad(Fmt("%.2e", a.ThesisMeanDeviation), 10)
-           << "\n";
+           << Pad(Fmt("%.5f", a.ThesisMaxDeviation), 16)
+           << Pad(Fmt("%.2e", a.ThesisMeanDeviation), 10) << "\n";
       }
     }
     os << "\n";
     os << "Filter vs thesis output, float32 CT-like slice, lens at the slice centre (interior "
           "pixels: exact TPS position >= 1 px inside the slice)\n";
     const std::string head2 = Pad("size", 10, true) + Pad("interior px", 13) +
-      Pad("max |diff|", 12) + Pad("mean |diff|", 13) + Pad("data range", 20) +
-      Pad("max/range", 11);
+      Pad("max |diff|", 12) + Pad("mean |diff|", 13) + Pad("data range", 20) + Pad("max/range", 11);
     os << head2 << "\n" << std::string(head2.size(), '-') << "\n";
     for (int n : o.Sizes)
     {
@@ -1877,9 +1899,8 @@ int main(int argc, char* argv[])
               : "cannot be reset here: delta over the RSS right after the volume (cumulative)")
        << "\n";
     const std::string head = Pad("orient", 8, true) + Pad("slice MiB", 11) + Pad("moves", 7) +
-      Pad("median ms", 11) + Pad("peak MiB", 11) + Pad("delta MiB", 11) +
-      Pad("delta/slice", 13) + Pad("peak/volume", 13) + Pad("(peak-base)/vol", 17) +
-      Pad("<= vol + 4 slices", 19);
+      Pad("median ms", 11) + Pad("peak MiB", 11) + Pad("delta MiB", 11) + Pad("delta/slice", 13) +
+      Pad("peak/volume", 13) + Pad("(peak-base)/vol", 17) + Pad("<= vol + 4 slices", 19);
     os << head << "\n" << std::string(head.size(), '-') << "\n";
     for (const MemoryRow& r : memory.Rows)
     {
@@ -1900,7 +1921,8 @@ int main(int argc, char* argv[])
   // ---- Targets of issue 4 (informational; no timing assertion) ----
   {
     os << "Issue 4 targets (informational; both cores = all threads, float32)\n";
-    auto cellOf = [&](int n) -> const Cell* {
+    auto cellOf = [&](int n) -> const Cell*
+    {
       const auto it = cells.find(CellKey{ "float32", n, 0 });
       return it == cells.end() ? nullptr : &it->second;
     };
@@ -1910,14 +1932,15 @@ int main(int argc, char* argv[])
     };
     if (const Cell* c = cellOf(2048))
     {
-      line("2048^2 lens move median <= 15 ms", Ms(c->Filter.Median) + " ms",
-        c->Filter.Median <= 15.0);
+      line(
+        "2048^2 lens move median <= 15 ms", Ms(c->Filter.Median) + " ms", c->Filter.Median <= 15.0);
       const double ratio = c->Thesis.Median / c->Filter.Median;
       line("2048^2 >= 200x the thesis method", Fmt("%.1fx", ratio), ratio >= 200.0);
     }
     if (const Cell* c = cellOf(1024))
     {
-      line("1024^2 lens move median <= 4 ms", Ms(c->Filter.Median) + " ms", c->Filter.Median <= 4.0);
+      line(
+        "1024^2 lens move median <= 4 ms", Ms(c->Filter.Median) + " ms", c->Filter.Median <= 4.0);
     }
     double worst = 0;
     bool haveAccuracy = false;
