@@ -146,29 +146,41 @@ void vtkFisheyeLensSizing::GetInnerRadiusRange(double pixelSize, double radius, 
 }
 
 //------------------------------------------------------------------------------
+// One rule for both radii: `step` px above the fine-step boundary, 1 px at and below it, and a
+// step never jumps across the boundary.
+double vtkFisheyeLensSizing::StepUp(double value, double step)
+{
+  return value < FineStepBoundaryPixels ? std::min(value + FineStepPixels, FineStepBoundaryPixels)
+                                        : value + step;
+}
+
+//------------------------------------------------------------------------------
+double vtkFisheyeLensSizing::StepDown(double value, double step)
+{
+  return value > FineStepBoundaryPixels ? std::max(value - step, FineStepBoundaryPixels)
+                                        : value - FineStepPixels;
+}
+
+//------------------------------------------------------------------------------
 double vtkFisheyeLensSizing::NextRadiusUp(double r)
 {
-  return r < FineStepBoundaryPixels ? std::min(r + FineStepPixels, FineStepBoundaryPixels)
-                                    : r + RadiusStepPixels;
+  return StepUp(r, RadiusStepPixels);
 }
 
 //------------------------------------------------------------------------------
 double vtkFisheyeLensSizing::NextRadiusDown(double r)
 {
-  return r > FineStepBoundaryPixels ? std::max(r - RadiusStepPixels, FineStepBoundaryPixels)
-                                    : r - FineStepPixels;
+  return StepDown(r, RadiusStepPixels);
 }
 
 //------------------------------------------------------------------------------
 double vtkFisheyeLensSizing::NextInnerRadiusUp(double ri)
 {
-  return ri < FineStepBoundaryPixels ? std::min(ri + FineStepPixels, FineStepBoundaryPixels)
-                                     : ri + InnerRadiusStepPixels;
+  return StepUp(ri, InnerRadiusStepPixels);
 }
 
 //------------------------------------------------------------------------------
 double vtkFisheyeLensSizing::NextInnerRadiusDown(double ri)
 {
-  return ri > FineStepBoundaryPixels ? std::max(ri - InnerRadiusStepPixels, FineStepBoundaryPixels)
-                                     : ri - FineStepPixels;
+  return StepDown(ri, InnerRadiusStepPixels);
 }

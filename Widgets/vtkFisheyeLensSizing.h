@@ -124,6 +124,9 @@ public:
   ///@}
 
 private:
+  static double StepUp(double value, double step);
+  static double StepDown(double value, double step);
+
   double PixelSize = 1.0;
   double Radius = DefaultRadiusPixels;
   double InnerRadius = DefaultInnerRadiusPixels;

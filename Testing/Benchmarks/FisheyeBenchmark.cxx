@@ -733,6 +733,22 @@ struct Lens
   }
 };
 
+/** A timed move's output: checked, and the first move's kept (deep copy) when asked for. */
+bool CheckMoveOutput(vtkImageData* out, const Lens& lens, int components, const std::string& what,
+  int move, vtkSmartPointer<vtkImageData>* firstOutput)
+{
+  if (!CheckSliceOutput(out, lens.N, components, what))
+  {
+    return false;
+  }
+  if (move == 0 && firstOutput)
+  {
+    *firstOutput = vtkSmartPointer<vtkImageData>::New();
+    (*firstOutput)->DeepCopy(out);
+  }
+  return true;
+}
+
 //==============================================================================
 // Timing of a sequence of lens moves
 //==============================================================================
@@ -885,15 +901,10 @@ Stats TimeThesis(const Options& o, vtkImageData* image, const Lens& lens, int th
       reslice->Modified();
       reslice->Update();
       const double ms = MsSince(start);
-      if (!CheckSliceOutput(reslice->GetOutput(), lens.N, components, what))
+      if (!CheckMoveOutput(reslice->GetOutput(), lens, components, what, k, firstOutput))
       {
         failed = true;
         return -1.0;
-      }
-      if (k == 0 && firstOutput)
-      {
-        *firstOutput = vtkSmartPointer<vtkImageData>::New();
-        (*firstOutput)->DeepCopy(reslice->GetOutput());
       }
       return ms;
     });
@@ -945,15 +956,10 @@ Stats TimeFilter(const Options& o, vtkImageData* image, const Lens& lens, int th
       filter->SetCenter(c[0], c[1], c[2]);
       filter->Update();
       const double ms = MsSince(start);
-      if (!CheckSliceOutput(filter->GetOutput(), lens.N, components, what))
+      if (!CheckMoveOutput(filter->GetOutput(), lens, components, what, k, firstOutput))
       {
         failed = true;
         return -1.0;
-      }
-      if (k == 0 && firstOutput)
-      {
-        *firstOutput = vtkSmartPointer<vtkImageData>::New();
-        (*firstOutput)->DeepCopy(filter->GetOutput());
       }
       return ms;
     });
