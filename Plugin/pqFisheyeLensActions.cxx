@@ -63,9 +63,11 @@ pqFisheyeLensMenuActions::pqFisheyeLensMenuActions(QObject* parent)
     : nullptr;
   if (manager)
   {
-    QObject::connect(manager, &pqProxyGroupMenuManager::menuPopulated, action, [menu, action]() {
-      menu->addSeparator();
-      menu->addAction(action);
-    });
+    QObject::connect(manager, &pqProxyGroupMenuManager::menuPopulated, action,
+      [menu, action]()
+      {
+        menu->addSeparator();
+        menu->addAction(action);
+      });
   }
 }

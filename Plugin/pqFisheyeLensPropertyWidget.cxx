@@ -74,7 +74,8 @@ pqFisheyeLensPropertyWidget::pqFisheyeLensPropertyWidget(
   if (vtkSMProperty* enabled = smgroup->GetProperty("LensEnabled"))
   {
     this->addPropertyLink(ui.lensEnabled, "checked", SIGNAL(toggled(bool)), enabled);
-    ui.lensEnabled->setText(QCoreApplication::translate("ServerManagerXML", enabled->GetXMLLabel()));
+    ui.lensEnabled->setText(
+      QCoreApplication::translate("ServerManagerXML", enabled->GetXMLLabel()));
   }
   else
   {
@@ -171,8 +172,8 @@ void pqFisheyeLensPropertyWidget::placeWidget()
   const int orientation = vtkSMUncheckedPropertyHelper(filter, "SliceOrientation").GetAsInt();
   const int axis = NormalAxis(orientation);
   // SliceIndex is a structured index of the input's extent (the filter clamps it likewise).
-  const int index = std::min(std::max(vtkSMUncheckedPropertyHelper(filter, "SliceIndex").GetAsInt(),
-                               extent[2 * axis]),
+  const int index = std::min(
+    std::max(vtkSMUncheckedPropertyHelper(filter, "SliceIndex").GetAsInt(), extent[2 * axis]),
     extent[2 * axis + 1]);
   const double position = bounds[2 * axis] + (index - extent[2 * axis]) * spacing[axis];
 

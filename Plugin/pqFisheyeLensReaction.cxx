@@ -11,6 +11,7 @@
 #include "pqUndoStack.h"
 #include "vtkDataObject.h"
 #include "vtkDataSetAttributes.h"
+#include "vtkNew.h"
 #include "vtkPVArrayInformation.h"
 #include "vtkPVDataInformation.h"
 #include "vtkPVDataSetAttributesInformation.h"
@@ -21,7 +22,6 @@
 #include "vtkSMSourceProxy.h"
 #include "vtkSMTransferFunctionProxy.h"
 #include "vtkSMViewProxy.h"
-#include "vtkNew.h"
 #include "vtkType.h"
 
 #include <QtDebug>
@@ -84,12 +84,12 @@ pqFisheyeLensReaction::pqFisheyeLensReaction(QAction* parentObject)
   : Superclass(parentObject)
 {
   pqActiveObjects& active = pqActiveObjects::instance();
-  QObject::connect(&active, &pqActiveObjects::portChanged, this,
-    &pqFisheyeLensReaction::updateEnableState);
-  QObject::connect(&active, &pqActiveObjects::viewChanged, this,
-    &pqFisheyeLensReaction::updateEnableState);
-  QObject::connect(&active, &pqActiveObjects::dataUpdated, this,
-    &pqFisheyeLensReaction::updateEnableState);
+  QObject::connect(
+    &active, &pqActiveObjects::portChanged, this, &pqFisheyeLensReaction::updateEnableState);
+  QObject::connect(
+    &active, &pqActiveObjects::viewChanged, this, &pqFisheyeLensReaction::updateEnableState);
+  QObject::connect(
+    &active, &pqActiveObjects::dataUpdated, this, &pqFisheyeLensReaction::updateEnableState);
   this->updateEnableState();
 }
 
@@ -127,18 +127,20 @@ bool pqFisheyeLensReaction::startLens()
     if (inputRepr->GetProperty("Representation") && inputRepr->GetProperty("SliceMode") &&
       std::string(vtkSMPropertyHelper(inputRepr, "Representation").GetAsString()) == "Slice")
     {
-      orientation = OrientationOfSliceMode(vtkSMPropertyHelper(inputRepr, "SliceMode").GetAsString());
+      orientation =
+        OrientationOfSliceMode(vtkSMPropertyHelper(inputRepr, "SliceMode").GetAsString());
       if (orientation >= 0)
       {
-        sliceIndex = extent[2 * NormalAxis(orientation)] +
-          vtkSMPropertyHelper(inputRepr, "Slice").GetAsInt();
+        sliceIndex =
+          extent[2 * NormalAxis(orientation)] + vtkSMPropertyHelper(inputRepr, "Slice").GetAsInt();
       }
     }
   }
   if (orientation < 0)
   {
     const int size[3] = { extent[1] - extent[0], extent[3] - extent[2], extent[5] - extent[4] };
-    const int thinnest = (size[0] <= size[1] && size[0] <= size[2]) ? 0 : (size[1] <= size[2] ? 1 : 2);
+    const int thinnest =
+      (size[0] <= size[1] && size[0] <= size[2]) ? 0 : (size[1] <= size[2] ? 1 : 2);
     orientation = thinnest == 0 ? 1 : (thinnest == 1 ? 2 : 0);
   }
   const int axis = NormalAxis(orientation);
@@ -153,7 +155,8 @@ bool pqFisheyeLensReaction::startLens()
   if (inputRepr && vtkSMPVRepresentationProxy::GetUsingScalarColoring(inputRepr))
   {
     vtkSMPropertyHelper colorArray(inputRepr, "ColorArrayName");
-    arrayName = colorArray.GetInputArrayNameToProcess() ? colorArray.GetInputArrayNameToProcess() : "";
+    arrayName =
+      colorArray.GetInputArrayNameToProcess() ? colorArray.GetInputArrayNameToProcess() : "";
     association = colorArray.GetInputArrayAssociation();
   }
   if (arrayName.empty())
