@@ -23,6 +23,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <memory>
 #include <sstream>
 #include <vector>
 
@@ -90,6 +91,34 @@ vtkFisheyeSliceResampler::Slice MakeSlice(const int e[6], const vtkFisheyeSliceF
   s.NumberOfV = e[2 * frame.GetVAxis() + 1] - e[2 * frame.GetVAxis()] + 1;
   return s;
 }
+// Copies slice n (index along normal axis na) of extent e from one array to another of the
+// same kind and size, as runs of consecutive tuples.
+void CopySlice(vtkDataArray* from, vtkDataArray* to, const int e[6], int na, int n)
+{
+  vtkIdType strides[3];
+  AxisStrides(e, strides);
+  const int a1 = na == 0 ? 1 : 0; // the in-plane axes, a1 faster than a2
+  const int a2 = na == 2 ? 1 : 2;
+  const vtkIdType base = static_cast<vtkIdType>(n - e[2 * na]) * strides[na];
+  const int n1 = e[2 * a1 + 1] - e[2 * a1] + 1;
+  const int n2 = e[2 * a2 + 1] - e[2 * a2] + 1;
+  if (na == 2)
+  {
+    to->InsertTuples(base, strides[2], base, from); // an XY slice is one run
+    return;
+  }
+  // Runs along x (XZ slices) or single tuples (YZ slices).
+  const vtkIdType run = na == 0 ? 1 : n1;
+  for (int j2 = 0; j2 < n2; ++j2)
+  {
+    for (int j1 = 0; j1 < (na == 0 ? n1 : 1); ++j1)
+    {
+      const vtkIdType start = base + j2 * strides[a2] + j1 * strides[a1];
+      to->InsertTuples(start, run, start, from);
+    }
+  }
+}
+
 // The unwarped output: shallow when the input holds exactly the output's extent, else cropped.
 void PassThrough(vtkImageData* input, const int outExt[6], vtkImageData* output)
 {
@@ -100,6 +129,34 @@ void PassThrough(vtkImageData* input, const int outExt[6], vtkImageData* output)
   }
 }
 } // namespace
+
+// What the output arrays of the Slice in Volume mode hold: a copy of the input (array Input at
+// modification time InputTime) on extent Extent, with slice WarpedSlice warped.
+struct vtkFisheyeSliceFilter::SliceInVolumeState
+{
+  struct Entry
+  {
+    vtkDataArray* Input;
+    vtkMTimeType InputTime;
+    vtkDataArray* Output;
+  };
+  std::vector<Entry> Entries;
+  int Extent[6];
+  int Orientation;
+  int WarpedSlice;
+
+  const Entry* Find(vtkDataArray* output) const
+  {
+    for (const Entry& e : this->Entries)
+    {
+      if (e.Output == output)
+      {
+        return &e;
+      }
+    }
+    return nullptr;
+  }
+};
 
 //------------------------------------------------------------------------------
 vtkFisheyeSliceFilter::vtkFisheyeSliceFilter() = default;
@@ -231,6 +288,10 @@ int vtkFisheyeSliceFilter::RequestInformation(
     const int n = this->ClampedSliceIndex(whole, true);
     outWhole[2 * frame.GetNormalAxis()] = outWhole[2 * frame.GetNormalAxis() + 1] = n;
   }
+  else if (this->OutputMode == OUTPUT_SLICE_IN_VOLUME && !IsEmptyExtent(whole))
+  {
+    this->ClampedSliceIndex(whole, true);
+  }
   outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), outWhole, 6);
   return 1;
 }
@@ -263,7 +324,8 @@ int vtkFisheyeSliceFilter::RequestUpdateExtent(
   {
     requested[2 * nAxis] = requested[2 * nAxis + 1] = this->ClampedSliceIndex(whole, false);
   }
-  else if (canStream && outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT()))
+  else if (canStream && this->OutputMode == OUTPUT_VOLUME &&
+    outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT()))
   {
     int outUpdate[6];
     outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), outUpdate);
@@ -284,6 +346,8 @@ int vtkFisheyeSliceFilter::RequestData(
 {
   vtkImageData* input = vtkImageData::GetData(inputVector[0]);
   vtkImageData* output = vtkImageData::GetData(outputVector);
+  // Valid only for the arrays this update writes in Slice in Volume mode; cleared otherwise.
+  const std::unique_ptr<SliceInVolumeState> lastSliceInVolume = std::move(this->SliceInVolume);
   if (!input || !output)
   {
     vtkErrorMacro("Input and output must be vtkImageData.");
@@ -425,8 +489,9 @@ int vtkFisheyeSliceFilter::RequestData(
   vtkPointData* inPD = input->GetPointData();
   vtkPointData* outPD = output->GetPointData();
   const vtkIdType outTuples = output->GetNumberOfPoints();
-  const int firstSlice = outExt[2 * nAxis];
-  const int numSlices = outExt[2 * nAxis + 1] - firstSlice + 1;
+  const bool sliceInVolume = this->OutputMode == OUTPUT_SLICE_IN_VOLUME;
+  const int firstSlice = sliceInVolume ? sliceIndex : outExt[2 * nAxis];
+  const int numSlices = sliceInVolume ? 1 : outExt[2 * nAxis + 1] - firstSlice + 1;
   std::vector<vtkDataArray*> inArrays;
   std::vector<vtkSmartPointer<vtkDataArray>> outArrays;
   for (int a = 0; a < inPD->GetNumberOfArrays(); ++a)
@@ -465,6 +530,39 @@ int vtkFisheyeSliceFilter::RequestData(
     out->SetNumberOfTuples(outTuples);
     inArrays.push_back(in);
     outArrays.push_back(out);
+  }
+
+  // Slice in Volume: every slice but the lens' is the input's. An output array still holding
+  // the same input (same array, unmodified, same extent and orientation) only needs the slice
+  // warped last time restored; any other gets a full copy.
+  std::unique_ptr<SliceInVolumeState> sliceInVolumeState;
+  if (sliceInVolume)
+  {
+    sliceInVolumeState.reset(new SliceInVolumeState);
+    std::copy(ext, ext + 6, sliceInVolumeState->Extent);
+    sliceInVolumeState->Orientation = this->SliceOrientation;
+    sliceInVolumeState->WarpedSlice = sliceIndex;
+    const bool sameFrame = lastSliceInVolume &&
+      std::equal(ext, ext + 6, lastSliceInVolume->Extent) &&
+      lastSliceInVolume->Orientation == this->SliceOrientation;
+    for (size_t a = 0; a < inArrays.size(); ++a)
+    {
+      vtkDataArray* in = inArrays[a];
+      vtkDataArray* out = outArrays[a];
+      const SliceInVolumeState::Entry* known = sameFrame ? lastSliceInVolume->Find(out) : nullptr;
+      if (known && known->Input == in && known->InputTime == in->GetMTime())
+      {
+        if (lastSliceInVolume->WarpedSlice != sliceIndex)
+        {
+          CopySlice(in, out, ext, nAxis, lastSliceInVolume->WarpedSlice);
+        }
+      }
+      else
+      {
+        out->InsertTuples(0, outTuples, 0, in);
+      }
+      sliceInVolumeState->Entries.push_back({ in, in->GetMTime(), out });
+    }
   }
 
   // Volume mode works in groups of slices so that progress is reported from this thread.
@@ -532,6 +630,7 @@ int vtkFisheyeSliceFilter::RequestData(
       }
     }
   }
+  this->SliceInVolume = std::move(sliceInVolumeState);
   return 1;
 }
 
@@ -551,7 +650,10 @@ void vtkFisheyeSliceFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "InnerRadius: " << this->InnerRadius
      << (this->InnerRadiusSet ? "" : " (unset: default)") << "\n";
   os << indent << "Interpolation: " << InterpolationName(this->Interpolation) << "\n";
-  os << indent << "OutputMode: " << (this->OutputMode == OUTPUT_VOLUME ? "Volume" : "Slice")
+  os << indent << "OutputMode: "
+     << (this->OutputMode == OUTPUT_VOLUME
+            ? "Volume"
+            : (this->OutputMode == OUTPUT_SLICE_IN_VOLUME ? "Slice in Volume" : "Slice"))
      << "\n";
   os << indent << "LensEnabled: " << this->LensEnabled << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";

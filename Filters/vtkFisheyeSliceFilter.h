@@ -16,8 +16,10 @@
  *   R = min(80 px, 0.4 L), Ri = R * 70 / 80 with px the smaller in-plane spacing and L the
  *   smaller in-plane side of the slice's bounds). Ri < R magnifies, Ri == R is the identity;
  * - Interpolation (nearest, linear, cubic);
- * - OutputMode: Slice (the one slice at SliceIndex, lying exactly on the input) or Volume (every
- *   slice along the normal warped by the same 2D lens);
+ * - OutputMode: Slice (the one slice at SliceIndex, lying exactly on the input), Volume (every
+ *   slice along the normal warped by the same 2D lens) or Slice in Volume (the input volume with
+ *   only the slice at SliceIndex warped: what views that cut the data themselves, such as
+ *   ParaView's Orthographic Slice View, need to show the lens; a lens move rewrites one slice);
  * - LensEnabled: off passes the data through unchanged (shallowly whenever the input holds no
  *   more than the output).
  *
@@ -37,6 +39,8 @@
 #include "FisheyeLensFiltersModule.h" // for export macro
 #include "vtkImageAlgorithm.h"
 
+#include <memory> // for std::unique_ptr
+
 class FISHEYELENSFILTERS_EXPORT vtkFisheyeSliceFilter : public vtkImageAlgorithm
 {
 public:
@@ -54,7 +58,8 @@ public:
   enum OutputModes
   {
     OUTPUT_SLICE = 0,
-    OUTPUT_VOLUME = 1
+    OUTPUT_VOLUME = 1,
+    OUTPUT_SLICE_IN_VOLUME = 2
   };
 
   enum Interpolations
@@ -126,9 +131,12 @@ public:
 
   ///@{
   /**
-   * Slice (default): the one slice at SliceIndex; Volume: every slice along the normal.
+   * Slice (default): the one slice at SliceIndex; Volume: every slice along the normal warped;
+   * Slice in Volume: the input's extent with only the slice at SliceIndex warped and every other
+   * slice a copy of the input. In that mode the output owns a copy of the volume, made when the
+   * input or the slice changes; a lens move with the same slice rewrites that slice only.
    */
-  vtkSetClampMacro(OutputMode, int, OUTPUT_SLICE, OUTPUT_VOLUME);
+  vtkSetClampMacro(OutputMode, int, OUTPUT_SLICE, OUTPUT_SLICE_IN_VOLUME);
   vtkGetMacro(OutputMode, int);
   ///@}
 
@@ -198,6 +206,10 @@ protected:
   // One-time warnings.
   bool WarnedCellData = false;
   bool WarnedDirection = false;
+
+  // Slice in Volume: what the output arrays hold, so that a lens move rewrites one slice.
+  struct SliceInVolumeState;
+  std::unique_ptr<SliceInVolumeState> SliceInVolume;
 
 private:
   vtkFisheyeSliceFilter(const vtkFisheyeSliceFilter&) = delete;

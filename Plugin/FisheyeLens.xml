@@ -196,11 +196,17 @@
         <EnumerationDomain name="enum">
           <Entry value="0" text="Slice" />
           <Entry value="1" text="Volume" />
+          <Entry value="2" text="Slice in Volume" />
         </EnumerationDomain>
         <Documentation>
           Slice: the one slice at Slice Index, with the input's origin and spacing, lying
           exactly on the original; only that slice is requested from upstream. Volume: every
           slice along the normal warped by the same 2D lens; the output has the input's extent.
+          Slice in Volume: the input's extent with only the slice at Slice Index warped, every
+          other slice as in the input; this is what the Orthographic Slice View shows the lens
+          with (it cuts the data at its slice position itself, and a one-slice image has nothing
+          to cut). It keeps a copy of the volume, made when the input or the slice changes; a
+          lens move rewrites that slice only.
         </Documentation>
       </IntVectorProperty>
 
@@ -229,7 +235,8 @@
         <Property function="InnerRadius" name="InnerRadius" />
         <Property function="Input" name="Input" />
         <Documentation>
-          The lens, with an interactive widget in the render view: drag inside the lens to move
+          The lens, with an interactive widget in the render view (in the Orthographic Slice View:
+          in the pane of Slice Orientation): drag inside the lens to move
           it, drag its outline to change Radius and its inner ring to change Inner Radius; key O
           toggles the lens at the cursor (it then follows the mouse), + / - change Radius and
           Ctrl + / Ctrl - the magnification. The widget lies in the plane of Slice Orientation

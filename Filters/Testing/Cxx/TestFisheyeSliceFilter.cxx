@@ -1,7 +1,7 @@
 // vtkFisheyeSliceFilter behaviour: defaults from the input, identity at Ri == R, the same lens
 // in XY / YZ / XZ (axis-permuted volumes), centre magnification, agreement with an independent
 // vtkImageReslice + vtkThinPlateSplineTransform reference, array types and components, Volume
-// mode, pass-through, update extent, and an untouched input.
+// and Slice in Volume modes, pass-through, update extent, and an untouched input.
 #include "FisheyeTestUtilities.h"
 
 #include "vtkCallbackCommand.h"
@@ -464,6 +464,126 @@ void TestVolumeModeAndPassThrough()
   Check(filter->GetOutput()->GetNumberOfPoints() == 60 * 40, "LensEnabled 0, Slice: one slice");
 }
 
+// Slice in Volume output against its definition: the input everywhere but slice k, and slice k
+// equal to the Slice mode output for the same lens. Returns the max difference found.
+double SliceInVolumeError(vtkImageData* input, vtkImageData* output, Lens lens, int k)
+{
+  int ie[6], oe[6];
+  input->GetExtent(ie);
+  output->GetExtent(oe);
+  if (!std::equal(ie, ie + 6, oe))
+  {
+    return INFINITY;
+  }
+  lens.Mode = vtkFisheyeSliceFilter::OUTPUT_SLICE;
+  lens.Slice = k;
+  auto slice = Run(input, lens);
+  int u, v, n;
+  vtkFisheyeSliceFrame::GetAxes(lens.Orientation, u, v, n);
+  double worst = 0.0;
+  for (int z = ie[4]; z <= ie[5]; ++z)
+    for (int y = ie[2]; y <= ie[3]; ++y)
+      for (int x = ie[0]; x <= ie[1]; ++x)
+      {
+        const int ijk[3] = { x, y, z };
+        const double expected = ijk[n] == k ? Value(slice, x, y, z) : Value(input, x, y, z);
+        worst = std::max(worst, std::abs(Value(output, x, y, z) - expected));
+      }
+  return worst;
+}
+
+void TestSliceInVolumeMode()
+{
+  const int ext[6] = { 0, 39, 0, 29, 0, 19 };
+  const double origin[3] = { -2, 1, 0.5 };
+  const double spacing[3] = { 1, 1.2, 0.8 };
+  for (int o = 0; o < 3; ++o)
+  {
+    auto image = MakeImage(ext, origin, spacing, VTK_UNSIGNED_SHORT, 1, Pattern);
+    const std::string name = vtkFisheyeSliceFrame::GetOrientationName(o);
+    int u, v, n;
+    vtkFisheyeSliceFrame::GetAxes(o, u, v, n);
+    const int last = ext[2 * n + 1];
+    Lens lens;
+    lens.Orientation = o;
+    lens.Mode = vtkFisheyeSliceFilter::OUTPUT_SLICE_IN_VOLUME;
+    for (int a = 0; a < 3; ++a)
+    {
+      lens.Center[a] = origin[a] + 0.5 * (ext[2 * a + 1] - ext[2 * a]) * spacing[a];
+    }
+    lens.Radius = 6;
+    lens.InnerRadius = 4;
+
+    vtkNew<vtkFisheyeSliceFilter> filter;
+    filter->SetInputData(image);
+    filter->SetSliceOrientation(o);
+    filter->SetOutputMode(lens.Mode);
+    filter->SetSliceIndex(last / 2);
+    filter->SetCenter(lens.Center);
+    filter->SetRadius(lens.Radius);
+    filter->SetInnerRadius(lens.InnerRadius);
+    filter->Update();
+    vtkDataArray* out = filter->GetOutput()->GetPointData()->GetScalars();
+    Check(out && out != image->GetPointData()->GetScalars(), name + " Slice in Volume: own array");
+    CheckNear(SliceInVolumeError(image, filter->GetOutput(), lens, last / 2), 0.0, 0.0,
+      name + " Slice in Volume: input + lens on slice " + std::to_string(last / 2));
+    Lens sliceLens = lens;
+    sliceLens.Mode = vtkFisheyeSliceFilter::OUTPUT_SLICE;
+    sliceLens.Slice = last / 2;
+    Check(SliceDifference(image, Run(image, sliceLens), o, last / 2) > 100,
+      name + " the lens changes the slice (so the checks above can fail)");
+
+    // A lens move (same slice), then another slice: the old slice is the input's again.
+    lens.Center[u] += 2.5;
+    filter->SetCenter(lens.Center);
+    filter->Update();
+    CheckNear(SliceInVolumeError(image, filter->GetOutput(), lens, last / 2), 0.0, 0.0,
+      name + " Slice in Volume after a lens move");
+    for (int k : { 0, last, 3 })
+    {
+      filter->SetSliceIndex(k);
+      filter->Update();
+      CheckNear(SliceInVolumeError(image, filter->GetOutput(), lens, k), 0.0, 0.0,
+        name + " Slice in Volume after moving to slice " + std::to_string(k));
+    }
+    Check(filter->GetOutput()->GetPointData()->GetScalars() == out,
+      name + " Slice in Volume reuses its array between moves");
+
+    // The input changes: the copy follows it.
+    vtkDataArray* in = image->GetPointData()->GetScalars();
+    for (vtkIdType t = 0; t < in->GetNumberOfTuples(); t += 7)
+    {
+      in->SetTuple1(t, 65535 - in->GetTuple1(t));
+    }
+    in->Modified();
+    filter->Update();
+    CheckNear(SliceInVolumeError(image, filter->GetOutput(), lens, 3), 0.0, 0.0,
+      name + " Slice in Volume after the input changed");
+
+    // Lens off: shallow pass-through; on again: correct again.
+    filter->SetLensEnabled(0);
+    filter->Update();
+    Check(filter->GetOutput()->GetPointData()->GetScalars() == in,
+      name + " Slice in Volume, LensEnabled 0: shallow pass-through");
+    filter->SetLensEnabled(1);
+    filter->SetSliceIndex(1);
+    filter->Update();
+    CheckNear(SliceInVolumeError(image, filter->GetOutput(), lens, 1), 0.0, 0.0,
+      name + " Slice in Volume after LensEnabled 0 then 1");
+
+    // Held elsewhere, the output array is not reused: the held copy keeps what it showed.
+    vtkSmartPointer<vtkDataArray> held = filter->GetOutput()->GetPointData()->GetScalars();
+    auto heldCopy = vtkSmartPointer<vtkDataArray>::Take(held->NewInstance());
+    heldCopy->DeepCopy(held);
+    filter->SetSliceIndex(2);
+    filter->Update();
+    CheckNear(MaxDifference(held, heldCopy), 0.0, 0.0,
+      name + " Slice in Volume leaves an array held downstream alone");
+    CheckNear(SliceInVolumeError(image, filter->GetOutput(), lens, 2), 0.0, 0.0,
+      name + " Slice in Volume with the previous array held downstream");
+  }
+}
+
 void TestUpdateExtentAndUntouchedInput()
 {
   vtkNew<vtkRTAnalyticSource> source;
@@ -481,6 +601,13 @@ void TestUpdateExtentAndUntouchedInput()
   filter->Update();
   source->GetOutput()->GetExtent(se);
   Check(se[2] == 0 && se[3] == 47, "Volume mode asks for the whole volume");
+  filter->SetOutputMode(vtkFisheyeSliceFilter::OUTPUT_SLICE);
+  filter->Update();
+  filter->SetOutputMode(vtkFisheyeSliceFilter::OUTPUT_SLICE_IN_VOLUME);
+  filter->Update();
+  source->GetOutput()->GetExtent(se);
+  Check(se[2] == 0 && se[3] == 47 && se[4] == 0 && se[5] == 31,
+    "Slice in Volume mode asks for the whole volume");
 
   const int ext[6] = { 0, 39, 0, 39, 0, 4 };
   const double origin[3] = { 0, 0, 0 };
@@ -489,7 +616,8 @@ void TestUpdateExtentAndUntouchedInput()
   auto copy = vtkSmartPointer<vtkImageData>::New();
   copy->DeepCopy(image);
   const vtkMTimeType mtime = image->GetPointData()->GetScalars()->GetMTime();
-  for (int mode : { vtkFisheyeSliceFilter::OUTPUT_SLICE, vtkFisheyeSliceFilter::OUTPUT_VOLUME })
+  for (int mode : { vtkFisheyeSliceFilter::OUTPUT_SLICE, vtkFisheyeSliceFilter::OUTPUT_VOLUME,
+         vtkFisheyeSliceFilter::OUTPUT_SLICE_IN_VOLUME })
   {
     for (int o = 0; o < 3; ++o)
     {
@@ -518,6 +646,7 @@ int main()
   TestAgainstResliceReference();
   TestTypesAndComponents();
   TestVolumeModeAndPassThrough();
+  TestSliceInVolumeMode();
   TestUpdateExtentAndUntouchedInput();
   std::cout << Failures() << " failed checks" << std::endl;
   return Failures() == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
