@@ -6,6 +6,7 @@ set(nowrap_classes
   vtkFisheyeDisplacementGrid
   vtkFisheyeLensLandmarks
   vtkFisheyeParallel
+  vtkFisheyeSimd
   vtkFisheyeSliceFrame
   vtkFisheyeSliceResampler
   vtkFisheyeThinPlateSplineMapping)
@@ -20,5 +21,11 @@ vtk_module_add_module(FisheyeLens::Filters
 if (CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   set_source_files_properties(vtkFisheyeThinPlateSplineKernel.cxx
     PROPERTIES COMPILE_OPTIONS "-ffast-math")
+endif ()
+# The row kernels' vector versions (vtkFisheyeSimd) must give their scalar versions' results bit
+# for bit: no fused multiply-add contraction on either side (AVX-512 implies FMA in GCC).
+if (CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set_source_files_properties(vtkFisheyeSliceResampler.cxx vtkFisheyeDisplacementGrid.cxx
+    PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 endif ()
 vtk_module_link(FisheyeLens::Filters PRIVATE m)

@@ -3,21 +3,87 @@
 #include "vtkFisheyeLensLandmarks.h"
 #include "vtkFisheyeParallel.h"
 
+#include "vtkFisheyeSimd.h"
+
 #include <algorithm>
 #include <cmath>
 
+#if defined(__GNUC__) && defined(__x86_64__)
+#define FISHEYE_GRID_X86_SIMD 1
+#include <immintrin.h>
+#else
+#define FISHEYE_GRID_X86_SIMD 0
+#endif
+
 namespace
 {
-// Catmull-Rom weights (a = -0.5) of the four nodes around a point at phase t in [0, 1).
-void CatmullRom(double t, float w[4])
+// Catmull-Rom weights (a = -0.5) of the four nodes around a point at phase t in [0, 1), stored
+// `stride` apart.
+void CatmullRom(double t, float* w, int stride)
 {
   const double t2 = t * t;
   const double t3 = t2 * t;
   w[0] = static_cast<float>(-0.5 * t3 + t2 - 0.5 * t);
-  w[1] = static_cast<float>(1.5 * t3 - 2.5 * t2 + 1.0);
-  w[2] = static_cast<float>(-1.5 * t3 + 2.0 * t2 + 0.5 * t);
-  w[3] = static_cast<float>(0.5 * t3 - 0.5 * t2);
+  w[stride] = static_cast<float>(1.5 * t3 - 2.5 * t2 + 1.0);
+  w[2 * stride] = static_cast<float>(-1.5 * t3 + 2.0 * t2 + 0.5 * t);
+  w[3 * stride] = static_cast<float>(0.5 * t3 - 0.5 * t2);
 }
+
+// Positions of the pixels pixel0 + k, k in [k0, k1), of one cell along u: the nodes n[0..7]
+// ((du, dv) of 4 nodes) weighted by the phases' weights w (4 planes `step` apart).
+void InterpolateCell(const float* w, int step, const float* n, int k0, int k1, int pixel0,
+  float rowF, float* positions)
+{
+  for (int k = k0; k < k1; ++k)
+  {
+    const int p = pixel0 + k;
+    const float w0 = w[k], w1 = w[step + k], w2 = w[2 * step + k], w3 = w[3 * step + k];
+    const float du = w0 * n[0] + w1 * n[2] + w2 * n[4] + w3 * n[6];
+    const float dv = w0 * n[1] + w1 * n[3] + w2 * n[5] + w3 * n[7];
+    positions[2 * p] = static_cast<float>(p) + du;
+    positions[2 * p + 1] = rowF + dv;
+  }
+}
+
+#if FISHEYE_GRID_X86_SIMD
+// The same, 8 phases per step with AVX2: the same operations in the same order (no FMA: this
+// file is compiled with -ffp-contract=off), so the same positions bit for bit.
+__attribute__((target("avx2"))) void InterpolateCellAVX2(const float* w, int step, const float* n,
+  int k0, int k1, int pixel0, float rowF, float* positions)
+{
+  const __m256 u0 = _mm256_set1_ps(n[0]), u1 = _mm256_set1_ps(n[2]);
+  const __m256 u2 = _mm256_set1_ps(n[4]), u3 = _mm256_set1_ps(n[6]);
+  const __m256 v0 = _mm256_set1_ps(n[1]), v1 = _mm256_set1_ps(n[3]);
+  const __m256 v2 = _mm256_set1_ps(n[5]), v3 = _mm256_set1_ps(n[7]);
+  const __m256 rows = _mm256_set1_ps(rowF);
+  const __m256i iota = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+  int k = k0;
+  for (; k + 8 <= k1; k += 8)
+  {
+    const int p = pixel0 + k;
+    const __m256 w0 = _mm256_loadu_ps(w + k);
+    const __m256 w1 = _mm256_loadu_ps(w + step + k);
+    const __m256 w2 = _mm256_loadu_ps(w + 2 * step + k);
+    const __m256 w3 = _mm256_loadu_ps(w + 3 * step + k);
+    const __m256 du =
+      _mm256_add_ps(_mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(w0, u0), _mm256_mul_ps(w1, u1)),
+                      _mm256_mul_ps(w2, u2)),
+        _mm256_mul_ps(w3, u3));
+    const __m256 dv =
+      _mm256_add_ps(_mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(w0, v0), _mm256_mul_ps(w1, v1)),
+                      _mm256_mul_ps(w2, v2)),
+        _mm256_mul_ps(w3, v3));
+    const __m256 x =
+      _mm256_add_ps(_mm256_cvtepi32_ps(_mm256_add_epi32(_mm256_set1_epi32(p), iota)), du);
+    const __m256 y = _mm256_add_ps(rows, dv);
+    const __m256 lo = _mm256_unpacklo_ps(x, y); // x0 y0 x1 y1 | x4 y4 x5 y5
+    const __m256 hi = _mm256_unpackhi_ps(x, y); // x2 y2 x3 y3 | x6 y6 x7 y7
+    _mm256_storeu_ps(positions + 2 * p, _mm256_permute2f128_ps(lo, hi, 0x20));
+    _mm256_storeu_ps(positions + 2 * p + 8, _mm256_permute2f128_ps(lo, hi, 0x31));
+  }
+  InterpolateCell(w, step, n, k, k1, pixel0, rowF, positions);
+}
+#endif
 }
 
 //------------------------------------------------------------------------------
@@ -26,6 +92,7 @@ void vtkFisheyeDisplacementGrid::Build(const Mapping& mapping, const vtkFisheyeS
   int threads)
 {
   this->Frame = frame;
+  this->SimdLevel = vtkFisheyeSimd::GetLevel();
   this->NumberOfU = frame.GetNumberOfU();
   this->NumberOfV = frame.GetNumberOfV();
 
@@ -192,7 +259,8 @@ void vtkFisheyeDisplacementGrid::BuildLevel(
     level.Weights[a].resize(4 * static_cast<size_t>(level.Step[a]));
     for (int k = 0; k < level.Step[a]; ++k)
     {
-      CatmullRom(static_cast<double>(k) / level.Step[a], level.Weights[a].data() + 4 * k);
+      CatmullRom(
+        static_cast<double>(k) / level.Step[a], level.Weights[a].data() + k, level.Step[a]);
     }
   }
   level.Displacement.resize(2 * static_cast<size_t>(level.Nodes[0]) * level.Nodes[1]);
@@ -237,7 +305,8 @@ void vtkFisheyeDisplacementGrid::InterpolateRow(
   const int nodesU = level.Nodes[0];
   const int rj = row - level.Pixel0[1];
   const int cellV = rj / stepV;
-  const float* wv = level.Weights[1].data() + 4 * (rj % stepV);
+  const float* wv = level.Weights[1].data() + rj % stepV;
+  const float wv0 = wv[0], wv1 = wv[stepV], wv2 = wv[2 * stepV], wv3 = wv[3 * stepV];
 
   // Interpolate along v once for the whole row of nodes.
   thread_local std::vector<float> nodeRow;
@@ -248,10 +317,15 @@ void vtkFisheyeDisplacementGrid::InterpolateRow(
   const float* r3 = r2 + 2 * nodesU;
   for (int n = 0; n < 2 * nodesU; ++n)
   {
-    nodeRow[n] = wv[0] * r0[n] + wv[1] * r1[n] + wv[2] * r2[n] + wv[3] * r3[n];
+    nodeRow[n] = wv0 * r0[n] + wv1 * r1[n] + wv2 * r2[n] + wv3 * r3[n];
   }
 
   // Then along u, cell by cell, with the tabulated weights of each phase.
+  const auto cellKernel =
+#if FISHEYE_GRID_X86_SIMD
+    this->SimdLevel >= vtkFisheyeSimd::AVX2 ? &InterpolateCellAVX2 :
+#endif
+                                            &InterpolateCell;
   const float rowF = static_cast<float>(row);
   const float* nr = nodeRow.data();
   int p = first;
@@ -259,16 +333,10 @@ void vtkFisheyeDisplacementGrid::InterpolateRow(
   {
     const int q = p - level.Pixel0[0];
     const int cell = q / stepU;
-    const int phaseEnd = std::min(stepU, q % stepU + (last - p));
-    const float* n0 = nr + 2 * cell;
-    for (int k = q % stepU; k < phaseEnd; ++k, ++p)
-    {
-      const float* w = level.Weights[0].data() + 4 * k;
-      const float du = w[0] * n0[0] + w[1] * n0[2] + w[2] * n0[4] + w[3] * n0[6];
-      const float dv = w[0] * n0[1] + w[1] * n0[3] + w[2] * n0[5] + w[3] * n0[7];
-      positions[2 * p] = static_cast<float>(p) + du;
-      positions[2 * p + 1] = rowF + dv;
-    }
+    const int k0 = q % stepU;
+    const int k1 = std::min(stepU, k0 + (last - p));
+    cellKernel(level.Weights[0].data(), stepU, nr + 2 * cell, k0, k1, p - k0, rowF, positions);
+    p += k1 - k0;
   }
 }
 

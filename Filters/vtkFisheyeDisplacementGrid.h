@@ -80,7 +80,7 @@ private:
     int PixelEnd[2] = { 0, 0 };      // pixels [Pixel0, PixelEnd) are served by this level
     int Nodes[2] = { 0, 0 };         // node counts along u and v (one extra ring each side)
     std::vector<float> Displacement; // 2 floats per node, u fastest
-    std::vector<float> Weights[2];   // 4 Catmull-Rom weights per phase 0 .. Step - 1
+    std::vector<float> Weights[2];   // Catmull-Rom weights: 4 planes of Step phases
   };
 
   struct ExactPixel
@@ -101,6 +101,7 @@ private:
   std::vector<Level> Levels;                  // coarsest (whole slice) first
   std::vector<std::vector<ExactPixel>> Exact; // per row, sorted by column
   long long NumberOfExact = 0;
+  int SimdLevel = 0; // vtkFisheyeSimd::GetLevel() at Build()
 };
 
 #endif

@@ -1,11 +1,20 @@
 #include "vtkFisheyeSliceResampler.h"
 
 #include "vtkDataArray.h"
+#include "vtkFisheyeSimd.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <type_traits>
+
+#if defined(__GNUC__) && defined(__x86_64__)
+#define FISHEYE_RESAMPLER_X86_SIMD 1
+#include <immintrin.h>
+#else
+#define FISHEYE_RESAMPLER_X86_SIMD 0
+#endif
 
 namespace
 {
@@ -178,40 +187,61 @@ struct vtkFisheyeSliceResamplerRows
   }
 };
 
-// The common case, one component and linear interpolation, as a tight loop the compiler can
-// keep in registers: single precision for types that float represents exactly.
+// The common case, one component and linear interpolation: the row's geometry, shared by the
+// scalar loop below and its vector versions.
 template <typename T>
-void LinearScalarRow(const RawAccess<T>& a, const vtkFisheyeSliceResampler::Slice& s,
-  const vtkFisheyeSliceResampler::Slice& o, int row, const float* positions)
+struct LinearRow
+{
+  int NU, NV;
+  int LastCellU, LastCellV; // cells [0, n - 2]; a single-sample axis uses cell 0, no neighbour
+  vtkIdType SU, SV;         // neighbour strides (0 on a single-sample axis)
+  vtkIdType StrideU, StrideV;
+  float HiU, HiV;
+  const T* In;
+  T* Out;
+  vtkIdType OutStride;
+
+  LinearRow(const RawAccess<T>& a, const vtkFisheyeSliceResampler::Slice& s,
+    const vtkFisheyeSliceResampler::Slice& o, int row)
+    : NU(s.NumberOfU)
+    , NV(s.NumberOfV)
+    , LastCellU(std::max(0, s.NumberOfU - 2))
+    , LastCellV(std::max(0, s.NumberOfV - 2))
+    , SU(s.NumberOfU > 1 ? s.StrideU : 0)
+    , SV(s.NumberOfV > 1 ? s.StrideV : 0)
+    , StrideU(s.StrideU)
+    , StrideV(s.StrideV)
+    , HiU(static_cast<float>(s.NumberOfU - 1))
+    , HiV(static_cast<float>(s.NumberOfV - 1))
+    , In(a.In + s.Offset)
+    , Out(a.Out + o.Offset + row * o.StrideV)
+    , OutStride(o.StrideU)
+  {
+  }
+};
+
+// Scalar loop over columns [first, last): single precision for types that float represents
+// exactly. The vector kernels below do the same operations in the same order.
+template <typename T>
+void LinearScalarColumns(const LinearRow<T>& g, const float* positions, int first, int last)
 {
   using Real = typename std::conditional<(sizeof(T) <= 2 || std::is_same<T, float>::value), float,
     double>::type;
-  const int nu = s.NumberOfU;
-  const int nv = s.NumberOfV;
-  // Cells [0, n - 2]; a single-sample axis uses cell 0 with no neighbour.
-  const int lastCellU = std::max(0, nu - 2);
-  const int lastCellV = std::max(0, nv - 2);
-  const vtkIdType su = nu > 1 ? s.StrideU : 0;
-  const vtkIdType sv = nv > 1 ? s.StrideV : 0;
-  const T* in = a.In + s.Offset;
-  T* out = a.Out + o.Offset + row * o.StrideV;
-  const float hiU = static_cast<float>(nu - 1);
-  const float hiV = static_cast<float>(nv - 1);
-  for (int col = 0; col < nu; ++col)
+  for (int col = first; col < last; ++col)
   {
     float x = positions[2 * col];
     float y = positions[2 * col + 1];
-    x = x > 0.0f ? (x < hiU ? x : hiU) : 0.0f; // NaN -> 0
-    y = y > 0.0f ? (y < hiV ? y : hiV) : 0.0f;
-    const int i0 = std::min(static_cast<int>(x), lastCellU);
-    const int j0 = std::min(static_cast<int>(y), lastCellV);
+    x = x > 0.0f ? (x < g.HiU ? x : g.HiU) : 0.0f; // NaN -> 0
+    y = y > 0.0f ? (y < g.HiV ? y : g.HiV) : 0.0f;
+    const int i0 = std::min(static_cast<int>(x), g.LastCellU);
+    const int j0 = std::min(static_cast<int>(y), g.LastCellV);
     const Real fx = static_cast<Real>(x - i0);
     const Real fy = static_cast<Real>(y - j0);
-    const T* p = in + i0 * s.StrideU + j0 * s.StrideV;
+    const T* p = g.In + i0 * g.StrideU + j0 * g.StrideV;
     const Real v00 = static_cast<Real>(p[0]);
-    const Real v10 = static_cast<Real>(p[su]);
-    const Real v01 = static_cast<Real>(p[sv]);
-    const Real v11 = static_cast<Real>(p[su + sv]);
+    const Real v10 = static_cast<Real>(p[g.SU]);
+    const Real v01 = static_cast<Real>(p[g.SV]);
+    const Real v11 = static_cast<Real>(p[g.SU + g.SV]);
     const Real v0 = v00 + fx * (v10 - v00);
     const Real v1 = v01 + fx * (v11 - v01);
     const Real v = v0 + fy * (v1 - v0);
@@ -222,31 +252,164 @@ void LinearScalarRow(const RawAccess<T>& a, const vtkFisheyeSliceResampler::Slic
       const Real h = v + Real(0.5);
       long long t = static_cast<long long>(h);
       t -= (static_cast<Real>(t) > h) ? 1 : 0;
-      out[col * o.StrideU] = static_cast<T>(t);
+      g.Out[col * g.OutStride] = static_cast<T>(t);
     }
     else
     {
-      out[col * o.StrideU] = static_cast<T>(v);
+      g.Out[col * g.OutStride] = static_cast<T>(v);
     }
   }
+}
+
+template <typename T>
+void LinearScalarRow(const vtkFisheyeSliceResampler& r, int row, const float* positions)
+{
+  const LinearRow<T> g(vtkFisheyeSliceResamplerAccess::Raw<T>(r),
+    vtkFisheyeSliceResamplerAccess::In(r), vtkFisheyeSliceResamplerAccess::Out(r), row);
+  LinearScalarColumns<T>(g, positions, 0, g.NU);
+}
+
+#if FISHEYE_RESAMPLER_X86_SIMD
+//------------------------------------------------------------------------------
+// AVX2 version of LinearScalarColumns for float and unsigned short, 8 columns per step, for
+// StrideU == 1, NU >= 2, an output row of unit stride and input indices that fit in 32 bits
+// (LinearVectorRowFunction()). The samples i0 and i0 + 1 of a row (both inside the row) are read
+// as one 64-bit (float) or 32-bit (unsigned short) load per column and row, element by element:
+// on the machines measured (AMD EPYC) that beats the AVX2 and AVX-512 gather instructions.
+
+// The sample pair (p[0], p[1]) as one integer.
+template <typename T>
+inline typename std::conditional<sizeof(T) == 4, long long, int>::type LoadPair(const T* p)
+{
+  typename std::conditional<sizeof(T) == 4, long long, int>::type v;
+  std::memcpy(&v, p, sizeof(v));
+  return v;
+}
+
+// The float pairs at in + a and in + b in one register.
+__attribute__((target("avx2"))) inline __m128i LoadTwoPairs(const float* in, int a, int b)
+{
+  return _mm_insert_epi64(_mm_cvtsi64_si128(LoadPair(in + a)), LoadPair(in + b), 1);
+}
+
+// The pairs at in + index[0..7]: v0 = the p[0]s, v1 = the p[1]s.
+__attribute__((target("avx2"))) inline void LoadPairs(
+  const float* in, __m256i index, __m256& v0, __m256& v1)
+{
+  alignas(32) int k[8];
+  _mm256_store_si256(reinterpret_cast<__m256i*>(k), index);
+  // a: pairs of columns 0..3, b: 4..7; as floats x0 y0 x1 y1 | x2 y2 x3 y3 (x = p[0], y = p[1]).
+  const __m256 a = _mm256_castsi256_ps(
+    _mm256_set_m128i(LoadTwoPairs(in, k[2], k[3]), LoadTwoPairs(in, k[0], k[1])));
+  const __m256 b = _mm256_castsi256_ps(
+    _mm256_set_m128i(LoadTwoPairs(in, k[6], k[7]), LoadTwoPairs(in, k[4], k[5])));
+  v0 = _mm256_castpd_ps(_mm256_permute4x64_pd(
+    _mm256_castps_pd(_mm256_shuffle_ps(a, b, _MM_SHUFFLE(2, 0, 2, 0))), 0xD8));
+  v1 = _mm256_castpd_ps(_mm256_permute4x64_pd(
+    _mm256_castps_pd(_mm256_shuffle_ps(a, b, _MM_SHUFFLE(3, 1, 3, 1))), 0xD8));
+}
+
+__attribute__((target("avx2"))) inline void LoadPairs(
+  const unsigned short* in, __m256i index, __m256& v0, __m256& v1)
+{
+  alignas(32) int k[8];
+  _mm256_store_si256(reinterpret_cast<__m256i*>(k), index);
+  const __m256i d = _mm256_setr_epi32(LoadPair(in + k[0]), LoadPair(in + k[1]), LoadPair(in + k[2]),
+    LoadPair(in + k[3]), LoadPair(in + k[4]), LoadPair(in + k[5]), LoadPair(in + k[6]),
+    LoadPair(in + k[7]));
+  v0 = _mm256_cvtepi32_ps(_mm256_and_si256(d, _mm256_set1_epi32(0xFFFF)));
+  v1 = _mm256_cvtepi32_ps(_mm256_srli_epi32(d, 16));
+}
+
+__attribute__((target("avx2"))) inline void StoreSamples(float* out, __m256 v)
+{
+  _mm256_storeu_ps(out, v);
+}
+
+__attribute__((target("avx2"))) inline void StoreSamples(unsigned short* out, __m256 v)
+{
+  // floor(v + 0.5) as the scalar loop; the values are in [0, 65535].
+  const __m256i t = _mm256_cvttps_epi32(_mm256_floor_ps(_mm256_add_ps(v, _mm256_set1_ps(0.5f))));
+  const __m256i packed = _mm256_permute4x64_epi64(_mm256_packus_epi32(t, t), 0xD8);
+  _mm_storeu_si128(reinterpret_cast<__m128i*>(out), _mm256_castsi256_si128(packed));
+}
+
+template <typename T>
+__attribute__((target("avx2"))) void LinearRowAVX2(
+  const vtkFisheyeSliceResampler& r, int row, const float* positions)
+{
+  const LinearRow<T> g(vtkFisheyeSliceResamplerAccess::Raw<T>(r),
+    vtkFisheyeSliceResamplerAccess::In(r), vtkFisheyeSliceResamplerAccess::Out(r), row);
+  const __m256 zero = _mm256_setzero_ps();
+  const __m256 hiU = _mm256_set1_ps(g.HiU);
+  const __m256 hiV = _mm256_set1_ps(g.HiV);
+  const __m256i lastU = _mm256_set1_epi32(g.LastCellU);
+  const __m256i lastV = _mm256_set1_epi32(g.LastCellV);
+  const __m256i strideV = _mm256_set1_epi32(static_cast<int>(g.StrideV));
+  int col = 0;
+  for (; col + 8 <= g.NU; col += 8)
+  {
+    // (x, y) pairs -> x0..x7, y0..y7.
+    const __m256 a = _mm256_loadu_ps(positions + 2 * col);
+    const __m256 b = _mm256_loadu_ps(positions + 2 * col + 8);
+    const __m256 xs = _mm256_shuffle_ps(a, b, _MM_SHUFFLE(2, 0, 2, 0));
+    const __m256 ys = _mm256_shuffle_ps(a, b, _MM_SHUFFLE(3, 1, 3, 1));
+    __m256 x = _mm256_castpd_ps(_mm256_permute4x64_pd(_mm256_castps_pd(xs), 0xD8));
+    __m256 y = _mm256_castpd_ps(_mm256_permute4x64_pd(_mm256_castps_pd(ys), 0xD8));
+    x = _mm256_and_ps(_mm256_min_ps(x, hiU), _mm256_cmp_ps(x, zero, _CMP_GT_OQ));
+    y = _mm256_and_ps(_mm256_min_ps(y, hiV), _mm256_cmp_ps(y, zero, _CMP_GT_OQ));
+    const __m256i i0 = _mm256_min_epi32(_mm256_cvttps_epi32(x), lastU);
+    const __m256i j0 = _mm256_min_epi32(_mm256_cvttps_epi32(y), lastV);
+    const __m256 fx = _mm256_sub_ps(x, _mm256_cvtepi32_ps(i0));
+    const __m256 fy = _mm256_sub_ps(y, _mm256_cvtepi32_ps(j0));
+    const __m256i index = _mm256_add_epi32(i0, _mm256_mullo_epi32(j0, strideV));
+    __m256 v00, v10, v01, v11;
+    LoadPairs(g.In, index, v00, v10);
+    LoadPairs(g.In + g.SV, index, v01, v11);
+    const __m256 v0 = _mm256_add_ps(v00, _mm256_mul_ps(fx, _mm256_sub_ps(v10, v00)));
+    const __m256 v1 = _mm256_add_ps(v01, _mm256_mul_ps(fx, _mm256_sub_ps(v11, v01)));
+    StoreSamples(g.Out + col, _mm256_add_ps(v0, _mm256_mul_ps(fy, _mm256_sub_ps(v1, v0))));
+  }
+  LinearScalarColumns<T>(g, positions, col, g.NU);
+}
+
+#endif
+
+// The vector kernel for this slice pair, or nullptr (then the scalar loop runs).
+template <typename T>
+vtkFisheyeSliceResampler::RowFunction LinearVectorRowFunction(
+  const vtkFisheyeSliceResampler::Slice& s, const vtkFisheyeSliceResampler::Slice& o)
+{
+#if FISHEYE_RESAMPLER_X86_SIMD
+  if constexpr (std::is_same<T, float>::value || std::is_same<T, unsigned short>::value)
+  {
+    const long long last = static_cast<long long>(s.NumberOfU) * s.StrideU +
+      static_cast<long long>(s.NumberOfV) * s.StrideV;
+    if (o.StrideU == 1 && s.StrideU == 1 && s.NumberOfU >= 2 && s.StrideV >= 0 &&
+      last < (1LL << 31))
+    {
+      if (vtkFisheyeSimd::GetLevel() >= vtkFisheyeSimd::AVX2)
+      {
+        return &LinearRowAVX2<T>;
+      }
+    }
+  }
+#endif
+  (void)s;
+  (void)o;
+  return nullptr;
 }
 
 template <typename T, int Mode>
 void TypedRow(const vtkFisheyeSliceResampler& r, int row, const float* positions)
 {
-  if (Mode == vtkFisheyeSliceResampler::LINEAR && vtkFisheyeSliceResamplerAccess::Raw<T>(r).NC == 1)
-  {
-    LinearScalarRow<T>(vtkFisheyeSliceResamplerAccess::Raw<T>(r),
-      vtkFisheyeSliceResamplerAccess::In(r), vtkFisheyeSliceResamplerAccess::Out(r), row,
-      positions);
-    return;
-  }
   vtkFisheyeSliceResamplerRows<RawAccess<T>, Mode>::Run(vtkFisheyeSliceResamplerAccess::Raw<T>(r),
     vtkFisheyeSliceResamplerAccess::In(r), vtkFisheyeSliceResamplerAccess::Out(r), row, positions);
 }
 
 template <typename T>
-vtkFisheyeSliceResampler::RowFunction TypedRowFunction(int mode)
+vtkFisheyeSliceResampler::RowFunction TypedRowFunction(int mode, int components,
+  const vtkFisheyeSliceResampler::Slice& s, const vtkFisheyeSliceResampler::Slice& o)
 {
   switch (mode)
   {
@@ -255,7 +418,15 @@ vtkFisheyeSliceResampler::RowFunction TypedRowFunction(int mode)
     case vtkFisheyeSliceResampler::CUBIC:
       return &TypedRow<T, vtkFisheyeSliceResampler::CUBIC>;
     default:
-      return &TypedRow<T, vtkFisheyeSliceResampler::LINEAR>;
+      if (components != 1)
+      {
+        return &TypedRow<T, vtkFisheyeSliceResampler::LINEAR>;
+      }
+      if (vtkFisheyeSliceResampler::RowFunction vector = LinearVectorRowFunction<T>(s, o))
+      {
+        return vector;
+      }
+      return &LinearScalarRow<T>;
   }
 }
 }
@@ -289,7 +460,8 @@ bool vtkFisheyeSliceResampler::Prepare(vtkDataArray* input, const Slice& inputSl
     this->OutPointer = output->GetVoidPointer(0);
     switch (input->GetDataType())
     {
-      vtkTemplateMacro(this->Typed = TypedRowFunction<VTK_TT>(interpolation));
+      vtkTemplateMacro(this->Typed = TypedRowFunction<VTK_TT>(
+                         interpolation, this->Components, inputSlice, outputSlice));
       default:
         break;
     }

@@ -4,7 +4,8 @@ set(fisheye_filter_tests
   TestFisheyeDisplacementGrid
   TestFisheyeSliceFilter
   TestFisheyeBadInput
-  TestFisheyeDataBaseline)
+  TestFisheyeDataBaseline
+  TestFisheyeSimd)
 
 set(TestFisheyeDataBaseline_ARGS
   "${CMAKE_CURRENT_SOURCE_DIR}/Data/Baseline/TestFisheyeDataBaseline.vti"

@@ -1,0 +1,243 @@
+// The row kernels' vector versions (vtkFisheyeSimd) against their scalar versions, bit for bit:
+// vtkFisheyeSliceResampler (float and unsigned short, linear, widths that are and are not
+// multiples of the vector width, slices inside volumes, positions outside the slice and NaN),
+// vtkFisheyeDisplacementGrid positions for several lenses, and vtkFisheyeSliceFilter's output.
+// On a processor without AVX2 only the scalar versions exist and the test says so.
+#include "FisheyeTestUtilities.h"
+
+#include "vtkFisheyeDisplacementGrid.h"
+#include "vtkFisheyeLensLandmarks.h"
+#include "vtkFisheyeSimd.h"
+#include "vtkFisheyeSliceFilter.h"
+#include "vtkFisheyeSliceFrame.h"
+#include "vtkFisheyeSliceResampler.h"
+#include "vtkFisheyeThinPlateSplineMapping.h"
+#include "vtkFloatArray.h"
+#include "vtkUnsignedShortArray.h"
+
+#include <cstdlib>
+#include <cstring>
+#include <limits>
+#include <random>
+
+using namespace FisheyeTest;
+
+namespace
+{
+// Output of resampling `in` (a volume nx * ny * nz, slice k along z or j along y) at `positions`
+// with the current vtkFisheyeSimd level.
+vtkSmartPointer<vtkDataArray> Resample(
+  vtkDataArray* in, int nx, int ny, int nz, bool xz, int slice, const std::vector<float>& positions)
+{
+  vtkFisheyeSliceResampler::Slice s;
+  s.StrideU = 1;
+  s.NumberOfU = nx;
+  if (xz)
+  {
+    s.Offset = static_cast<vtkIdType>(slice) * nx;
+    s.StrideV = static_cast<vtkIdType>(nx) * ny;
+    s.NumberOfV = nz;
+  }
+  else
+  {
+    s.Offset = static_cast<vtkIdType>(slice) * nx * ny;
+    s.StrideV = nx;
+    s.NumberOfV = ny;
+  }
+  vtkFisheyeSliceResampler::Slice o = s;
+  o.Offset = 0;
+  o.StrideV = nx;
+  auto out = vtkSmartPointer<vtkDataArray>::Take(in->NewInstance());
+  out->SetNumberOfTuples(static_cast<vtkIdType>(s.NumberOfU) * s.NumberOfV);
+  std::memset(out->GetVoidPointer(0), 0, out->GetDataSize() * out->GetDataTypeSize());
+  vtkFisheyeSliceResampler r;
+  Check(r.Prepare(in, s, vtkFisheyeSliceResampler::LINEAR, out, o), "Prepare");
+  for (int row = 0; row < s.NumberOfV; ++row)
+  {
+    r.ResampleRow(row, positions.data() + 2 * static_cast<size_t>(row) * s.NumberOfU);
+  }
+  return out;
+}
+
+bool SameBits(vtkDataArray* a, vtkDataArray* b)
+{
+  return a->GetNumberOfValues() == b->GetNumberOfValues() &&
+    std::memcmp(a->GetVoidPointer(0), b->GetVoidPointer(0),
+      a->GetNumberOfValues() * a->GetDataTypeSize()) == 0;
+}
+
+void TestResampler(int level)
+{
+  std::mt19937 random(42);
+  const struct
+  {
+    int NX, NY, NZ;
+    bool XZ;
+    int Slice;
+  } cases[] = { { 64, 48, 1, false, 0 }, { 37, 23, 3, false, 2 }, { 2, 9, 1, false, 0 },
+    { 7, 5, 1, false, 0 }, { 41, 6, 19, true, 4 }, { 300, 200, 1, false, 0 } };
+  for (const auto& c : cases)
+  {
+    const int nu = c.NX;
+    const int nv = c.XZ ? c.NZ : c.NY;
+    // Positions: mostly near the identity, some far outside, on the last row/column, NaN.
+    std::uniform_real_distribution<float> jitter(-3.0f, 3.0f);
+    std::uniform_real_distribution<float> wide(-20.0f, static_cast<float>(nu + nv) + 20.0f);
+    std::vector<float> positions(2 * static_cast<size_t>(nu) * nv);
+    for (int j = 0; j < nv; ++j)
+    {
+      for (int i = 0; i < nu; ++i)
+      {
+        float* p = positions.data() + 2 * (static_cast<size_t>(j) * nu + i);
+        const unsigned kind = random() % 16;
+        p[0] = static_cast<float>(i) + jitter(random);
+        p[1] = static_cast<float>(j) + jitter(random);
+        if (kind == 0)
+        {
+          p[0] = wide(random);
+          p[1] = wide(random);
+        }
+        else if (kind == 1)
+        {
+          p[0] = static_cast<float>(nu - 1);
+          p[1] = static_cast<float>(nv - 1);
+        }
+        else if (kind == 2)
+        {
+          p[random() % 2] = std::numeric_limits<float>::quiet_NaN();
+        }
+        else if (kind == 3)
+        {
+          p[0] = static_cast<float>(i);
+          p[1] = -0.0f;
+        }
+      }
+    }
+    const vtkIdType tuples = static_cast<vtkIdType>(c.NX) * c.NY * c.NZ;
+    vtkNew<vtkFloatArray> f;
+    vtkNew<vtkUnsignedShortArray> u;
+    f->SetNumberOfTuples(tuples);
+    u->SetNumberOfTuples(tuples);
+    std::uniform_int_distribution<int> value(0, 65535);
+    for (vtkIdType t = 0; t < tuples; ++t)
+    {
+      const int v = (t % 7 == 0) ? (t % 2 ? 65535 : 0) : value(random);
+      u->SetValue(t, static_cast<unsigned short>(v));
+      f->SetValue(t, static_cast<float>(v) * 0.37f - 1000.0f);
+    }
+    for (vtkDataArray* in : { static_cast<vtkDataArray*>(f), static_cast<vtkDataArray*>(u) })
+    {
+      vtkFisheyeSimd::SetMaximumLevel(vtkFisheyeSimd::SCALAR);
+      auto scalar = Resample(in, c.NX, c.NY, c.NZ, c.XZ, c.Slice, positions);
+      vtkFisheyeSimd::SetMaximumLevel(level);
+      auto vector = Resample(in, c.NX, c.NY, c.NZ, c.XZ, c.Slice, positions);
+      std::ostringstream what;
+      what << "resampler " << in->GetDataTypeAsString() << " " << c.NX << "x" << c.NY << "x" << c.NZ
+           << (c.XZ ? " XZ" : " XY") << " slice " << c.Slice << ": "
+           << vtkFisheyeSimd::GetLevelName(level) << " == scalar";
+      Check(SameBits(scalar, vector), what.str());
+    }
+  }
+}
+
+std::vector<float> GridPositions(
+  int nu, int nv, double cuFraction, double cvFraction, double radiusPx, double innerPx)
+{
+  const int ext[6] = { 0, nu - 1, 0, nv - 1, 0, 0 };
+  const double origin[3] = { -3.0, 7.0, 0.0 };
+  const double spacing[3] = { 1.0, 1.0, 1.0 };
+  const vtkFisheyeSliceFrame frame(vtkFisheyeSliceFrame::XY, ext, origin, spacing);
+  double b[4];
+  frame.GetBounds(b);
+  const double cu = b[0] + cuFraction * (b[1] - b[0]);
+  const double cv = b[2] + cvFraction * (b[3] - b[2]);
+  vtkFisheyeLensLandmarks lm;
+  lm.Compute(frame, cu, cv, radiusPx, innerPx);
+  vtkFisheyeThinPlateSplineMapping mapping;
+  mapping.SetLandmarks(lm);
+  vtkFisheyeDisplacementGrid grid;
+  grid.Build([&mapping](int n, const double* u, const double* v, double* pu, double* pv)
+    { mapping.Map(n, u, v, pu, pv); },
+    frame, cu, cv, radiusPx, vtkFisheyeDisplacementGrid::ThinPlateSplineSingularities(lm), 0);
+  std::vector<float> positions(2 * static_cast<size_t>(nu) * nv);
+  for (int j = 0; j < nv; ++j)
+  {
+    grid.ComputeRow(j, positions.data() + 2 * static_cast<size_t>(j) * nu);
+  }
+  return positions;
+}
+
+void TestGrid(int level)
+{
+  const struct
+  {
+    int NU, NV;
+    double CU, CV, R, Ri;
+  } cases[] = { { 600, 500, 0.5, 0.5, 80, 70 }, { 1021, 700, 0.1, 0.9, 150, 128 },
+    { 301, 300, 0.5, 0.5, 9, 1 } };
+  for (const auto& c : cases)
+  {
+    vtkFisheyeSimd::SetMaximumLevel(vtkFisheyeSimd::SCALAR);
+    const std::vector<float> scalar = GridPositions(c.NU, c.NV, c.CU, c.CV, c.R, c.Ri);
+    vtkFisheyeSimd::SetMaximumLevel(level);
+    const std::vector<float> vector = GridPositions(c.NU, c.NV, c.CU, c.CV, c.R, c.Ri);
+    std::ostringstream what;
+    what << "grid " << c.NU << "x" << c.NV << " R " << c.R << ": "
+         << vtkFisheyeSimd::GetLevelName(level) << " positions == scalar";
+    Check(scalar.size() == vector.size() &&
+        std::memcmp(scalar.data(), vector.data(), scalar.size() * sizeof(float)) == 0,
+      what.str());
+  }
+}
+
+void TestFilter(int level)
+{
+  const int ext[6] = { 0, 410, 0, 333, 0, 0 };
+  const double origin[3] = { 1.5, -2.0, 0.0 };
+  const double spacing[3] = { 0.7, 0.7, 1.0 };
+  for (int type : { VTK_FLOAT, VTK_UNSIGNED_SHORT })
+  {
+    auto image = MakeImage(ext, origin, spacing, type, 1, Pattern);
+    vtkSmartPointer<vtkDataArray> outputs[2];
+    for (int pass = 0; pass < 2; ++pass)
+    {
+      vtkFisheyeSimd::SetMaximumLevel(pass == 0 ? vtkFisheyeSimd::SCALAR : level);
+      vtkNew<vtkFisheyeSliceFilter> filter;
+      filter->SetInputData(image);
+      filter->SetCenter(120.0, 90.0, 0.0);
+      filter->SetRadius(50.0);
+      filter->SetInnerRadius(40.0);
+      filter->Update();
+      outputs[pass] = filter->GetOutput()->GetPointData()->GetScalars();
+    }
+    std::ostringstream what;
+    what << "vtkFisheyeSliceFilter " << vtkImageScalarTypeNameMacro(type) << ": "
+         << vtkFisheyeSimd::GetLevelName(level) << " output == scalar";
+    Check(outputs[0] && outputs[1] && SameBits(outputs[0], outputs[1]), what.str());
+  }
+}
+}
+
+int main()
+{
+  const int supported = vtkFisheyeSimd::GetSupportedLevel();
+  std::cout << "supported: " << vtkFisheyeSimd::GetLevelName(supported) << std::endl;
+  if (supported == vtkFisheyeSimd::SCALAR)
+  {
+    std::cout << "no vector kernels on this processor: nothing to compare" << std::endl;
+    return EXIT_SUCCESS;
+  }
+  for (int level = vtkFisheyeSimd::AVX2; level <= supported; ++level)
+  {
+    TestResampler(level);
+    TestGrid(level);
+    TestFilter(level);
+  }
+  // The switch itself: the cap lowers the level, and lifting it restores the supported one.
+  vtkFisheyeSimd::SetMaximumLevel(vtkFisheyeSimd::SCALAR);
+  Check(vtkFisheyeSimd::GetLevel() == vtkFisheyeSimd::SCALAR, "SetMaximumLevel(SCALAR)");
+  vtkFisheyeSimd::SetMaximumLevel(vtkFisheyeSimd::AVX2);
+  Check(vtkFisheyeSimd::GetLevel() == supported, "SetMaximumLevel(AVX2)");
+  std::cout << (Failures() == 0 ? "vector kernels == scalar kernels" : "MISMATCH") << std::endl;
+  return Failures() == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+}
