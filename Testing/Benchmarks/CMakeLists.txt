@@ -15,6 +15,16 @@ vtk_module_autoinit(TARGETS fisheye-benchmark
   MODULES FisheyeLens::Filters VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
           VTK::CommonTransforms VTK::ImagingCore)
 
+# fisheye-profile: the filter's lens moves only, for profilers and quick A/B timings.
+add_executable(fisheye-profile FisheyeProfile.cxx)
+target_link_libraries(fisheye-profile PRIVATE
+  FisheyeLens::Filters
+  VTK::CommonCore
+  VTK::CommonDataModel
+  VTK::CommonExecutionModel)
+vtk_module_autoinit(TARGETS fisheye-profile
+  MODULES FisheyeLens::Filters VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel)
+
 # What the program prints as its build: the build type and the flags it was compiled with.
 if (CMAKE_CONFIGURATION_TYPES)
   set(_fisheye_build_type "$<CONFIG>")
