@@ -1,8 +1,129 @@
 #include "vtkFisheyeParallel.h"
 
 #include <algorithm>
+#include <atomic>
+#include <condition_variable>
+#include <mutex>
 #include <thread>
 #include <vector>
+
+namespace
+{
+// Set on the pool's workers and on a thread while it runs a For(): nested calls run inline.
+thread_local bool InsideFor = false;
+
+class Pool
+{
+public:
+  ~Pool()
+  {
+    {
+      std::lock_guard<std::mutex> lock(this->Mutex);
+      this->Stop = true;
+    }
+    this->Wake.notify_all();
+    for (std::thread& worker : this->Workers)
+    {
+      worker.join();
+    }
+  }
+
+  // Serialises callers: false when another thread's For() has the pool.
+  bool TryAcquire() { return this->Caller.try_lock(); }
+  void Release() { this->Caller.unlock(); }
+
+  // Run the blocks of [begin, end) on the caller and up to `helpers` workers. TryAcquire() first.
+  void Run(vtkIdType begin, vtkIdType end, vtkIdType block, int helpers,
+    const std::function<void(vtkIdType, vtkIdType)>& fn)
+  {
+    {
+      std::lock_guard<std::mutex> lock(this->Mutex);
+      while (static_cast<int>(this->Workers.size()) < helpers)
+      {
+        this->Workers.emplace_back([this] { this->Work(); });
+      }
+      this->Fn = &fn;
+      this->Begin = begin;
+      this->End = end;
+      this->Block = block;
+      this->Next.store(begin, std::memory_order_relaxed);
+      this->Seats = helpers;
+      ++this->Generation;
+    }
+    this->Wake.notify_all();
+    this->Blocks();
+    // Close the job to workers that have not joined it yet, then wait for those that have.
+    std::unique_lock<std::mutex> lock(this->Mutex);
+    this->Seats = 0;
+    this->Done.wait(lock, [this] { return this->Busy == 0; });
+    this->Fn = nullptr;
+  }
+
+private:
+  void Blocks()
+  {
+    for (;;)
+    {
+      const vtkIdType b = this->Next.fetch_add(this->Block, std::memory_order_relaxed);
+      if (b >= this->End)
+      {
+        return;
+      }
+      (*this->Fn)(b, std::min(this->End, b + this->Block));
+    }
+  }
+
+  void Work()
+  {
+    InsideFor = true;
+    unsigned long long seen = 0;
+    std::unique_lock<std::mutex> lock(this->Mutex);
+    for (;;)
+    {
+      this->Wake.wait(lock, [&] { return this->Stop || this->Generation != seen; });
+      if (this->Stop)
+      {
+        return;
+      }
+      seen = this->Generation;
+      if (this->Seats <= 0)
+      {
+        continue; // enough workers joined, or the caller finished the job alone
+      }
+      --this->Seats;
+      ++this->Busy;
+      lock.unlock();
+      this->Blocks();
+      lock.lock();
+      if (--this->Busy == 0)
+      {
+        this->Done.notify_one();
+      }
+    }
+  }
+
+  std::mutex Caller;
+  std::mutex Mutex;
+  std::condition_variable Wake;
+  std::condition_variable Done;
+  std::vector<std::thread> Workers;
+  const std::function<void(vtkIdType, vtkIdType)>* Fn = nullptr;
+  vtkIdType Begin = 0;
+  vtkIdType End = 0;
+  vtkIdType Block = 1;
+  std::atomic<vtkIdType> Next{ 0 };
+  int Seats = 0;
+  int Busy = 0;
+  unsigned long long Generation = 0;
+  bool Stop = false;
+};
+
+Pool& ThePool()
+{
+  static Pool pool;
+  return pool;
+}
+}
 
 //------------------------------------------------------------------------------
 int vtkFisheyeParallel::ResolveThreads(int threads)
@@ -27,21 +148,16 @@ void vtkFisheyeParallel::For(vtkIdType begin, vtkIdType end, int threads, vtkIdT
   minChunk = std::max<vtkIdType>(1, minChunk);
   const vtkIdType maxChunks = std::max<vtkIdType>(1, n / minChunk);
   const int count = static_cast<int>(std::min<vtkIdType>(ResolveThreads(threads), maxChunks));
-  if (count <= 1)
+  Pool& pool = ThePool();
+  if (count <= 1 || InsideFor || !pool.TryAcquire())
   {
     fn(begin, end);
     return;
   }
-  std::vector<std::thread> workers;
-  workers.reserve(count - 1);
-  const auto chunkBegin = [&](int k) { return begin + n * k / count; };
-  for (int k = 1; k < count; ++k)
-  {
-    workers.emplace_back(fn, chunkBegin(k), chunkBegin(k + 1));
-  }
-  fn(chunkBegin(0), chunkBegin(1));
-  for (std::thread& worker : workers)
-  {
-    worker.join();
-  }
+  // About 8 blocks per thread: small enough to even out threads that start late.
+  const vtkIdType block = std::max(minChunk, (n + 8 * count - 1) / (8 * count));
+  InsideFor = true;
+  pool.Run(begin, end, block, count - 1, fn);
+  InsideFor = false;
+  pool.Release();
 }

@@ -1,12 +1,18 @@
 /**
  * @class   vtkFisheyeParallel
- * @brief   A small parallel-for on std::thread for the lens' per-pixel loops.
+ * @brief   A small parallel-for on a persistent std::thread pool for the lens' per-pixel loops.
  *
  * ParaView 5.11's VTK defaults vtkSMPTools to its Sequential backend and pvpython caps
  * vtkMultiThreader at one thread, so a lens that relied on either would run on one core in
- * ParaView. The lens loops therefore choose their threads themselves: For() splits [begin, end)
- * into contiguous chunks run on up to `threads` std::threads (0 = all hardware threads), the
- * calling thread taking the first chunk. Small ranges run inline.
+ * ParaView. The lens loops therefore choose their threads themselves: For() runs fn on blocks of
+ * [begin, end) on up to `threads` threads (0 = all hardware threads), the calling thread
+ * included. The other threads are workers of one process-wide pool, started on first use and
+ * asleep between calls (a lens move makes several calls; starting threads for each cost more
+ * than some of the loops). Blocks are handed out one at a time from a shared counter, so a
+ * thread that the system runs late (another process on the machine, the GUI's render thread)
+ * takes fewer blocks instead of holding up the call; a worker that wakes after the blocks are
+ * gone does nothing. Small ranges run inline, and so does a For() called from inside fn or
+ * while another thread's For() has the pool.
  */
 
 #ifndef vtkFisheyeParallel_h
@@ -26,8 +32,8 @@ public:
   static int ResolveThreads(int threads);
 
   /**
-   * Run fn(chunkBegin, chunkEnd) over [begin, end) on up to `threads` threads; chunks hold at
-   * least `minChunk` items. Returns when all chunks are done.
+   * Run fn(blockBegin, blockEnd) over [begin, end) on up to `threads` threads; blocks hold at
+   * least `minChunk` items (except the last). Returns when all blocks are done.
    */
   static void For(vtkIdType begin, vtkIdType end, int threads, vtkIdType minChunk,
     const std::function<void(vtkIdType, vtkIdType)>& fn);
