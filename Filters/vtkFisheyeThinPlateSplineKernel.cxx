@@ -5,7 +5,7 @@
 #include <cmath>
 
 #if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
-#define FISHEYE_KERNEL_CLONES __attribute__((target_clones("avx2", "default")))
+#define FISHEYE_KERNEL_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
 #else
 #define FISHEYE_KERNEL_CLONES
 #endif
