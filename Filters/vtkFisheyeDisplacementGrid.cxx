@@ -31,7 +31,7 @@ void CatmullRom(double t, float* w, int stride)
 
 // Positions of the pixels pixel0 + k, k in [k0, k1), of one cell along u: the nodes n[0..7]
 // ((du, dv) of 4 nodes) weighted by the phases' weights w (4 planes `step` apart).
-void InterpolateCell(const float* w, int step, const float* n, int k0, int k1, int pixel0,
+inline void InterpolateCell(const float* w, int step, const float* n, int k0, int k1, int pixel0,
   float rowF, float* positions)
 {
   for (int k = k0; k < k1; ++k)
@@ -45,43 +45,88 @@ void InterpolateCell(const float* w, int step, const float* n, int k0, int k1, i
   }
 }
 
-#if FISHEYE_GRID_X86_SIMD
-// The same, 8 phases per step with AVX2: the same operations in the same order (no FMA: this
-// file is compiled with -ffp-contract=off), so the same positions bit for bit.
-__attribute__((target("avx2"))) void InterpolateCellAVX2(const float* w, int step, const float* n,
-  int k0, int k1, int pixel0, float rowF, float* positions)
+// Pixels [first, last) of a row, cells of `step` pixels from pixel `origin` on, node row nr
+// ((du, dv) per node, node 0 one cell before `origin`).
+void InterpolateSpan(const float* w, int step, const float* nr, int origin, int first, int last,
+  float rowF, float* positions)
 {
-  const __m256 u0 = _mm256_set1_ps(n[0]), u1 = _mm256_set1_ps(n[2]);
-  const __m256 u2 = _mm256_set1_ps(n[4]), u3 = _mm256_set1_ps(n[6]);
-  const __m256 v0 = _mm256_set1_ps(n[1]), v1 = _mm256_set1_ps(n[3]);
-  const __m256 v2 = _mm256_set1_ps(n[5]), v3 = _mm256_set1_ps(n[7]);
+  int cell = (first - origin) / step;
+  int k0 = (first - origin) - cell * step;
+  for (int p = first; p < last; ++cell, k0 = 0)
+  {
+    const int k1 = std::min(step, k0 + (last - p));
+    InterpolateCell(w, step, nr + 2 * cell, k0, k1, p - k0, rowF, positions);
+    p += k1 - k0;
+  }
+}
+
+#if FISHEYE_GRID_X86_SIMD
+// The same with AVX2, 8 (or 4) phases of a cell per step: the same operations in the same order
+// (no FMA: this file is compiled with -ffp-contract=off), so the same positions bit for bit.
+__attribute__((target("avx2"))) void InterpolateSpanAVX2(const float* w, int step, const float* nr,
+  int origin, int first, int last, float rowF, float* positions)
+{
   const __m256 rows = _mm256_set1_ps(rowF);
   const __m256i iota = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
-  int k = k0;
-  for (; k + 8 <= k1; k += 8)
+  int cell = (first - origin) / step;
+  int k0 = (first - origin) - cell * step;
+  for (int p = first; p < last; ++cell, k0 = 0)
   {
-    const int p = pixel0 + k;
-    const __m256 w0 = _mm256_loadu_ps(w + k);
-    const __m256 w1 = _mm256_loadu_ps(w + step + k);
-    const __m256 w2 = _mm256_loadu_ps(w + 2 * step + k);
-    const __m256 w3 = _mm256_loadu_ps(w + 3 * step + k);
-    const __m256 du =
-      _mm256_add_ps(_mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(w0, u0), _mm256_mul_ps(w1, u1)),
-                      _mm256_mul_ps(w2, u2)),
-        _mm256_mul_ps(w3, u3));
-    const __m256 dv =
-      _mm256_add_ps(_mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(w0, v0), _mm256_mul_ps(w1, v1)),
-                      _mm256_mul_ps(w2, v2)),
-        _mm256_mul_ps(w3, v3));
-    const __m256 x =
-      _mm256_add_ps(_mm256_cvtepi32_ps(_mm256_add_epi32(_mm256_set1_epi32(p), iota)), du);
-    const __m256 y = _mm256_add_ps(rows, dv);
-    const __m256 lo = _mm256_unpacklo_ps(x, y); // x0 y0 x1 y1 | x4 y4 x5 y5
-    const __m256 hi = _mm256_unpackhi_ps(x, y); // x2 y2 x3 y3 | x6 y6 x7 y7
-    _mm256_storeu_ps(positions + 2 * p, _mm256_permute2f128_ps(lo, hi, 0x20));
-    _mm256_storeu_ps(positions + 2 * p + 8, _mm256_permute2f128_ps(lo, hi, 0x31));
+    const int k1 = std::min(step, k0 + (last - p));
+    const int pixel0 = p - k0;
+    const float* n = nr + 2 * cell;
+    const __m256 u0 = _mm256_set1_ps(n[0]), u1 = _mm256_set1_ps(n[2]);
+    const __m256 u2 = _mm256_set1_ps(n[4]), u3 = _mm256_set1_ps(n[6]);
+    const __m256 v0 = _mm256_set1_ps(n[1]), v1 = _mm256_set1_ps(n[3]);
+    const __m256 v2 = _mm256_set1_ps(n[5]), v3 = _mm256_set1_ps(n[7]);
+    int k = k0;
+    for (; k + 8 <= k1; k += 8)
+    {
+      const int q = pixel0 + k;
+      const __m256 w0 = _mm256_loadu_ps(w + k);
+      const __m256 w1 = _mm256_loadu_ps(w + step + k);
+      const __m256 w2 = _mm256_loadu_ps(w + 2 * step + k);
+      const __m256 w3 = _mm256_loadu_ps(w + 3 * step + k);
+      const __m256 du =
+        _mm256_add_ps(_mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(w0, u0), _mm256_mul_ps(w1, u1)),
+                        _mm256_mul_ps(w2, u2)),
+          _mm256_mul_ps(w3, u3));
+      const __m256 dv =
+        _mm256_add_ps(_mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(w0, v0), _mm256_mul_ps(w1, v1)),
+                        _mm256_mul_ps(w2, v2)),
+          _mm256_mul_ps(w3, v3));
+      const __m256 x =
+        _mm256_add_ps(_mm256_cvtepi32_ps(_mm256_add_epi32(_mm256_set1_epi32(q), iota)), du);
+      const __m256 y = _mm256_add_ps(rows, dv);
+      const __m256 lo = _mm256_unpacklo_ps(x, y); // x0 y0 x1 y1 | x4 y4 x5 y5
+      const __m256 hi = _mm256_unpackhi_ps(x, y); // x2 y2 x3 y3 | x6 y6 x7 y7
+      _mm256_storeu_ps(positions + 2 * q, _mm256_permute2f128_ps(lo, hi, 0x20));
+      _mm256_storeu_ps(positions + 2 * q + 8, _mm256_permute2f128_ps(lo, hi, 0x31));
+    }
+    for (; k + 4 <= k1; k += 4)
+    {
+      const int q = pixel0 + k;
+      const __m128 w0 = _mm_loadu_ps(w + k);
+      const __m128 w1 = _mm_loadu_ps(w + step + k);
+      const __m128 w2 = _mm_loadu_ps(w + 2 * step + k);
+      const __m128 w3 = _mm_loadu_ps(w + 3 * step + k);
+      const __m128 du = _mm_add_ps(_mm_add_ps(_mm_add_ps(_mm_mul_ps(w0, _mm256_castps256_ps128(u0)),
+                                                _mm_mul_ps(w1, _mm256_castps256_ps128(u1))),
+                                     _mm_mul_ps(w2, _mm256_castps256_ps128(u2))),
+        _mm_mul_ps(w3, _mm256_castps256_ps128(u3)));
+      const __m128 dv = _mm_add_ps(_mm_add_ps(_mm_add_ps(_mm_mul_ps(w0, _mm256_castps256_ps128(v0)),
+                                                _mm_mul_ps(w1, _mm256_castps256_ps128(v1))),
+                                     _mm_mul_ps(w2, _mm256_castps256_ps128(v2))),
+        _mm_mul_ps(w3, _mm256_castps256_ps128(v3)));
+      const __m128 x = _mm_add_ps(
+        _mm_cvtepi32_ps(_mm_add_epi32(_mm_set1_epi32(q), _mm256_castsi256_si128(iota))), du);
+      const __m128 y = _mm_add_ps(_mm256_castps256_ps128(rows), dv);
+      _mm_storeu_ps(positions + 2 * q, _mm_unpacklo_ps(x, y));
+      _mm_storeu_ps(positions + 2 * q + 4, _mm_unpackhi_ps(x, y));
+    }
+    InterpolateCell(w, step, n, k, k1, pixel0, rowF, positions);
+    p = pixel0 + k1;
   }
-  InterpolateCell(w, step, n, k, k1, pixel0, rowF, positions);
 }
 #endif
 }
@@ -321,23 +366,16 @@ void vtkFisheyeDisplacementGrid::InterpolateRow(
   }
 
   // Then along u, cell by cell, with the tabulated weights of each phase.
-  const auto cellKernel =
 #if FISHEYE_GRID_X86_SIMD
-    this->SimdLevel >= vtkFisheyeSimd::AVX2 ? &InterpolateCellAVX2 :
-#endif
-                                            &InterpolateCell;
-  const float rowF = static_cast<float>(row);
-  const float* nr = nodeRow.data();
-  int p = first;
-  while (p < last)
+  if (this->SimdLevel >= vtkFisheyeSimd::AVX2)
   {
-    const int q = p - level.Pixel0[0];
-    const int cell = q / stepU;
-    const int k0 = q % stepU;
-    const int k1 = std::min(stepU, k0 + (last - p));
-    cellKernel(level.Weights[0].data(), stepU, nr + 2 * cell, k0, k1, p - k0, rowF, positions);
-    p += k1 - k0;
+    InterpolateSpanAVX2(level.Weights[0].data(), stepU, nodeRow.data(), level.Pixel0[0], first,
+      last, static_cast<float>(row), positions);
+    return;
   }
+#endif
+  InterpolateSpan(level.Weights[0].data(), stepU, nodeRow.data(), level.Pixel0[0], first, last,
+    static_cast<float>(row), positions);
 }
 
 //------------------------------------------------------------------------------
