@@ -321,6 +321,18 @@ __attribute__((target("avx2"))) inline void LoadPairs(
   v1 = _mm256_cvtepi32_ps(_mm256_srli_epi32(d, 16));
 }
 
+// Samples p[rel[0..7]] of the 8 samples from p on (a window of the row).
+__attribute__((target("avx2"))) inline __m256 WindowSamples(const float* p, __m256i rel)
+{
+  return _mm256_permutevar8x32_ps(_mm256_loadu_ps(p), rel);
+}
+
+__attribute__((target("avx2"))) inline __m256 WindowSamples(const unsigned short* p, __m256i rel)
+{
+  const __m256i w = _mm256_cvtepu16_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p)));
+  return _mm256_cvtepi32_ps(_mm256_permutevar8x32_epi32(w, rel));
+}
+
 __attribute__((target("avx2"))) inline void StoreSamples(float* out, __m256 v)
 {
   _mm256_storeu_ps(out, v);
@@ -346,6 +358,8 @@ __attribute__((target("avx2"))) void LinearRowAVX2(
   const __m256i lastU = _mm256_set1_epi32(g.LastCellU);
   const __m256i lastV = _mm256_set1_epi32(g.LastCellV);
   const __m256i strideV = _mm256_set1_epi32(static_cast<int>(g.StrideV));
+  const __m256i seven = _mm256_set1_epi32(7);
+  const int windowLast = g.NU - 9; // windows p[0..7] and p[1..8] inside the row
   int col = 0;
   for (; col + 8 <= g.NU; col += 8)
   {
@@ -364,8 +378,27 @@ __attribute__((target("avx2"))) void LinearRowAVX2(
     const __m256 fy = _mm256_sub_ps(y, _mm256_cvtepi32_ps(j0));
     const __m256i index = _mm256_add_epi32(i0, _mm256_mullo_epi32(j0, strideV));
     __m256 v00, v10, v01, v11;
-    LoadPairs(g.In, index, v00, v10);
-    LoadPairs(g.In + g.SV, index, v01, v11);
+    // Where the lens barely moves the pixels (most of the slice), the 8 columns read one row
+    // j0 and cells i0 within 8 of the first's: read windows of the two rows and permute.
+    const __m256i rel = _mm256_sub_epi32(i0, _mm256_broadcastd_epi32(_mm256_castsi256_si128(i0)));
+    const __m256i sameRow =
+      _mm256_cmpeq_epi32(j0, _mm256_broadcastd_epi32(_mm256_castsi256_si128(j0)));
+    const __m256i inWindow = _mm256_cmpeq_epi32(_mm256_min_epu32(rel, seven), rel);
+    const int base = _mm256_cvtsi256_si32(index);
+    if (_mm256_movemask_epi8(_mm256_and_si256(sameRow, inWindow)) == -1 &&
+      _mm256_cvtsi256_si32(i0) <= windowLast)
+    {
+      const T* p = g.In + base;
+      v00 = WindowSamples(p, rel);
+      v10 = WindowSamples(p + 1, rel);
+      v01 = WindowSamples(p + g.SV, rel);
+      v11 = WindowSamples(p + g.SV + 1, rel);
+    }
+    else
+    {
+      LoadPairs(g.In, index, v00, v10);
+      LoadPairs(g.In + g.SV, index, v01, v11);
+    }
     const __m256 v0 = _mm256_add_ps(v00, _mm256_mul_ps(fx, _mm256_sub_ps(v10, v00)));
     const __m256 v1 = _mm256_add_ps(v01, _mm256_mul_ps(fx, _mm256_sub_ps(v11, v01)));
     StoreSamples(g.Out + col, _mm256_add_ps(v0, _mm256_mul_ps(fy, _mm256_sub_ps(v1, v0))));
