@@ -80,15 +80,21 @@ void TestResampler(int level)
   {
     const int nu = c.NX;
     const int nv = c.XZ ? c.NZ : c.NY;
-    // Positions: mostly near the identity, some far outside, on the last row/column, NaN.
+    // Positions: (0) mostly near the identity, some far outside, on the last row/column, NaN;
+    // (1) smooth and close to the identity, as the lens away from its rings (the AVX2 kernel's
+    // row-window path), up to the slice's edges.
     std::uniform_real_distribution<float> jitter(-3.0f, 3.0f);
     std::uniform_real_distribution<float> wide(-20.0f, static_cast<float>(nu + nv) + 20.0f);
-    std::vector<float> positions(2 * static_cast<size_t>(nu) * nv);
+    std::vector<float> fields[2];
+    for (std::vector<float>& positions : fields)
+    {
+      positions.resize(2 * static_cast<size_t>(nu) * nv);
+    }
     for (int j = 0; j < nv; ++j)
     {
       for (int i = 0; i < nu; ++i)
       {
-        float* p = positions.data() + 2 * (static_cast<size_t>(j) * nu + i);
+        float* p = fields[0].data() + 2 * (static_cast<size_t>(j) * nu + i);
         const unsigned kind = random() % 16;
         p[0] = static_cast<float>(i) + jitter(random);
         p[1] = static_cast<float>(j) + jitter(random);
@@ -111,6 +117,9 @@ void TestResampler(int level)
           p[0] = static_cast<float>(i);
           p[1] = -0.0f;
         }
+        float* q = fields[1].data() + 2 * (static_cast<size_t>(j) * nu + i);
+        q[0] = static_cast<float>(i + 0.8 * std::sin(0.05 * j) + 0.3 * std::sin(0.2 * i) + 0.25);
+        q[1] = static_cast<float>(j + 0.6 * std::cos(0.03 * i) - 0.1);
       }
     }
     const vtkIdType tuples = static_cast<vtkIdType>(c.NX) * c.NY * c.NZ;
@@ -127,15 +136,19 @@ void TestResampler(int level)
     }
     for (vtkDataArray* in : { static_cast<vtkDataArray*>(f), static_cast<vtkDataArray*>(u) })
     {
-      vtkFisheyeSimd::SetMaximumLevel(vtkFisheyeSimd::SCALAR);
-      auto scalar = Resample(in, c.NX, c.NY, c.NZ, c.XZ, c.Slice, positions);
-      vtkFisheyeSimd::SetMaximumLevel(level);
-      auto vector = Resample(in, c.NX, c.NY, c.NZ, c.XZ, c.Slice, positions);
-      std::ostringstream what;
-      what << "resampler " << in->GetDataTypeAsString() << " " << c.NX << "x" << c.NY << "x" << c.NZ
-           << (c.XZ ? " XZ" : " XY") << " slice " << c.Slice << ": "
-           << vtkFisheyeSimd::GetLevelName(level) << " == scalar";
-      Check(SameBits(scalar, vector), what.str());
+      for (int field = 0; field < 2; ++field)
+      {
+        vtkFisheyeSimd::SetMaximumLevel(vtkFisheyeSimd::SCALAR);
+        auto scalar = Resample(in, c.NX, c.NY, c.NZ, c.XZ, c.Slice, fields[field]);
+        vtkFisheyeSimd::SetMaximumLevel(level);
+        auto vector = Resample(in, c.NX, c.NY, c.NZ, c.XZ, c.Slice, fields[field]);
+        std::ostringstream what;
+        what << "resampler " << in->GetDataTypeAsString() << " " << c.NX << "x" << c.NY << "x"
+             << c.NZ << (c.XZ ? " XZ" : " XY") << " slice " << c.Slice
+             << (field ? " smooth" : " random")
+             << " positions: " << vtkFisheyeSimd::GetLevelName(level) << " == scalar";
+        Check(SameBits(scalar, vector), what.str());
+      }
     }
   }
 }
