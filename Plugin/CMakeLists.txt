@@ -1,5 +1,6 @@
-# The FisheyeLens ParaView plugin: server-manager XML, the modules it ships, the lens' Properties
-# panel widget (with the lens widget in the render view) and the one-click "Fisheye Lens" action.
+# The FisheyeLens ParaView plugin: server-manager XML, the modules it ships (Remoting/: which
+# renderer of a view the lens widget lives in), the lens' Properties panel widget (with the lens
+# widget in the render view) and the one-click "Fisheye Lens" action.
 paraview_plugin_add_property_widget(
   KIND GROUP_WIDGET
   TYPE "InteractiveFisheyeLens"
@@ -21,8 +22,11 @@ paraview_plugin_add_action_group(
 
 paraview_add_plugin(FisheyeLens
   VERSION "${PROJECT_VERSION}"
-  MODULES FisheyeLens::Filters FisheyeLens::Widgets
-  MODULE_FILES "${PROJECT_SOURCE_DIR}/Filters/vtk.module" "${PROJECT_SOURCE_DIR}/Widgets/vtk.module"
+  MODULES FisheyeLens::Filters FisheyeLens::Widgets FisheyeLens::Remoting
+  MODULE_FILES
+    "${PROJECT_SOURCE_DIR}/Filters/vtk.module"
+    "${PROJECT_SOURCE_DIR}/Widgets/vtk.module"
+    "${CMAKE_CURRENT_SOURCE_DIR}/Remoting/vtk.module"
   MODULE_ARGS TEST_DIRECTORY_NAME NONE
   SERVER_MANAGER_XML FisheyeLens.xml
   UI_INTERFACES

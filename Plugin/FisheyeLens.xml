@@ -358,8 +358,11 @@
 
   <ProxyGroup name="representations">
     <NewWidgetRepresentationProxy name="FisheyeLensWidgetRepresentation"
-                                  class="vtk3DWidgetRepresentation">
-      <Documentation>The fish-eye lens widget as ParaView shows it in a render view.</Documentation>
+                                  class="vtkFisheyeLens3DWidgetRepresentation">
+      <Documentation>
+        The fish-eye lens widget as ParaView shows it: in a render view's main renderer, in an
+        Orthographic Slice View in the pane that looks along the lens' slice normal.
+      </Documentation>
       <IntVectorProperty name="Enabled" command="SetEnabled"
                          number_of_elements="1" default_values="0">
         <BooleanDomain name="bool" />

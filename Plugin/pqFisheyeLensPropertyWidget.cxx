@@ -2,18 +2,22 @@
 #include "ui_pqFisheyeLensPropertyWidget.h"
 
 #include "pqCoreUtilities.h"
+#include "pqView.h"
 #include "vtkCommand.h"
 #include "vtkPVDataInformation.h"
 #include "vtkSMPropertyGroup.h"
 #include "vtkSMPropertyHelper.h"
 #include "vtkSMSourceProxy.h"
 #include "vtkSMUncheckedPropertyHelper.h"
+#include "vtkSMViewProxy.h"
 
 #include <QCoreApplication>
 #include <QLabel>
 #include <QtDebug>
 
 #include <algorithm>
+#include <cmath>
+#include <cstring>
 
 namespace
 {
@@ -107,7 +111,80 @@ pqFisheyeLensPropertyWidget::pqFisheyeLensPropertyWidget(
 }
 
 //-----------------------------------------------------------------------------
-pqFisheyeLensPropertyWidget::~pqFisheyeLensPropertyWidget() = default;
+pqFisheyeLensPropertyWidget::~pqFisheyeLensPropertyWidget()
+{
+  if (this->ObservedSlicePosition)
+  {
+    this->ObservedSlicePosition->RemoveObserver(this->SlicePositionObserver);
+  }
+}
+
+//-----------------------------------------------------------------------------
+vtkSMProperty* pqFisheyeLensPropertyWidget::orthographicSlicePosition() const
+{
+  pqView* pview = this->view();
+  vtkSMViewProxy* viewProxy = pview ? pview->getViewProxy() : nullptr;
+  if (!viewProxy || std::strcmp(viewProxy->GetXMLName(), "OrthographicSliceView") != 0)
+  {
+    return nullptr;
+  }
+  return viewProxy->GetProperty("SlicePosition");
+}
+
+//-----------------------------------------------------------------------------
+void pqFisheyeLensPropertyWidget::setView(pqView* pview)
+{
+  this->Superclass::setView(pview);
+  vtkSMProperty* position = this->orthographicSlicePosition();
+  if (position == this->ObservedSlicePosition)
+  {
+    return;
+  }
+  if (this->ObservedSlicePosition)
+  {
+    this->ObservedSlicePosition->RemoveObserver(this->SlicePositionObserver);
+    this->SlicePositionObserver = 0;
+  }
+  this->ObservedSlicePosition = position;
+  if (position)
+  {
+    this->SlicePositionObserver = pqCoreUtilities::connect(
+      position, vtkCommand::ModifiedEvent, this, SLOT(followViewSlicePosition()));
+    this->placeWidget();
+  }
+}
+
+//-----------------------------------------------------------------------------
+void pqFisheyeLensPropertyWidget::followViewSlicePosition()
+{
+  vtkSMProperty* positionProp = this->orthographicSlicePosition();
+  double bounds[6], spacing[3];
+  int extent[6];
+  if (!positionProp || !this->proxy() || !this->inputGeometry(bounds, spacing, extent))
+  {
+    return;
+  }
+  const int axis =
+    NormalAxis(vtkSMUncheckedPropertyHelper(this->proxy(), "SliceOrientation").GetAsInt());
+  double position[3];
+  vtkSMPropertyHelper(positionProp).Get(position, 3);
+  if (!std::isfinite(position[axis]) || spacing[axis] <= 0.0)
+  {
+    return;
+  }
+  const int index =
+    std::min(std::max(extent[2 * axis] +
+                 static_cast<int>(std::lround((position[axis] - bounds[2 * axis]) / spacing[axis])),
+               extent[2 * axis]),
+      extent[2 * axis + 1]);
+  vtkSMUncheckedPropertyHelper sliceIndex(this->proxy(), "SliceIndex");
+  if (sliceIndex.GetAsInt() != index)
+  {
+    sliceIndex.Set(index);
+    Q_EMIT this->changeAvailable();
+    Q_EMIT this->changeFinished();
+  }
+}
 
 //-----------------------------------------------------------------------------
 void pqFisheyeLensPropertyWidget::labelAndTooltip(
@@ -195,6 +272,19 @@ void pqFisheyeLensPropertyWidget::placeWidget()
   vtkSMPropertyHelper(wdgProxy, "Center").Set(center, 3);
   wdgProxy->GetProperty("Center")->Modified();
   wdgProxy->UpdateVTKObjects();
+
+  // In an Orthographic Slice View the pane of this orientation shows the lens slice.
+  if (vtkSMProperty* positionProp = this->orthographicSlicePosition())
+  {
+    double viewPosition[3];
+    vtkSMPropertyHelper(positionProp).Get(viewPosition, 3);
+    if (viewPosition[axis] != position)
+    {
+      viewPosition[axis] = position;
+      vtkSMPropertyHelper(positionProp).Set(viewPosition, 3);
+      this->view()->getViewProxy()->UpdateVTKObjects();
+    }
+  }
   this->render();
 }
 

@@ -14,6 +14,12 @@
  * bounds and spacing are the input's; they are updated whenever SliceOrientation or SliceIndex
  * change (also before Apply) and whenever the filter's data updates.
  *
+ * In an Orthographic Slice View the widget is in the pane of the slice's orientation
+ * (vtkFisheyeLens3DWidgetRepresentation) and the lens slice and the view's slice position go
+ * together: a SliceIndex change moves the view's slice position along the normal to it, and a
+ * slice position the user picks in the view (wheel, double click) moves SliceIndex to the
+ * nearest slice, as an unapplied change of the panel (applied at once with auto-apply).
+ *
  * A filter proxy carrying the annotation "FisheyeLens.FollowCursor" (set by the "Fisheye Lens"
  * action) starts the widget in follow-cursor mode when the widget is created or placed (the
  * action updates the filter after setting it); the annotation is then removed.
@@ -23,11 +29,13 @@
 #define pqFisheyeLensPropertyWidget_h
 
 #include "pqInteractivePropertyWidget.h"
+#include "vtkWeakPointer.h" // for ObservedSlicePosition
 
 #include <initializer_list>
 
 class QCheckBox;
 class QLabel;
+class vtkSMProperty;
 
 class pqFisheyeLensPropertyWidget : public pqInteractivePropertyWidget
 {
@@ -55,12 +63,23 @@ public Q_SLOTS:
    */
   void recenterOnSlice();
 
+  /**
+   * Also follows the Orthographic Slice View's slice position when the view is one.
+   */
+  void setView(pqView* view) override;
+
 protected Q_SLOTS:
   /**
    * Slice plane, image bounds and spacing from the filter and its input; the lens' own values
-   * (centre, radii) are not changed.
+   * (centre, radii) are not changed. In an Orthographic Slice View also its slice position.
    */
   void placeWidget() override;
+
+  /**
+   * SliceIndex (unchecked, as if typed in the panel) from the Orthographic Slice View's slice
+   * position along the lens' normal.
+   */
+  void followViewSlicePosition();
 
 private:
   Q_DISABLE_COPY(pqFisheyeLensPropertyWidget)
@@ -72,7 +91,13 @@ private:
   // Label text and tooltips of the fields from a property's XML label and documentation.
   void labelAndTooltip(vtkSMProperty* prop, QLabel* label, std::initializer_list<QWidget*> fields);
 
+  // The view's SlicePosition property when the view is an Orthographic Slice View.
+  vtkSMProperty* orthographicSlicePosition() const;
+
   QCheckBox* ShowLens = nullptr;
+  // Observer of the observed view's SlicePosition property.
+  vtkWeakPointer<vtkSMProperty> ObservedSlicePosition;
+  unsigned long SlicePositionObserver = 0;
 };
 
 #endif

@@ -65,17 +65,15 @@ int NormalAxis(int orientation)
   return orientation == 1 ? 0 : (orientation == 2 ? 1 : 2);
 }
 
-// A Render View; not the Orthographic Slice View (also a pqRenderView), whose slice panes do
-// not show the filter's one-slice output.
+// A Render View or an Orthographic Slice View (also a pqRenderView).
 pqRenderView* LensView(pqView* view)
 {
-  pqRenderView* renderView = qobject_cast<pqRenderView*>(view);
-  if (!renderView ||
-    std::string(renderView->getViewProxy()->GetXMLName()) == "OrthographicSliceView")
-  {
-    return nullptr;
-  }
-  return renderView;
+  return qobject_cast<pqRenderView*>(view);
+}
+
+bool IsOrthographicSliceView(pqView* view)
+{
+  return view && std::string(view->getViewProxy()->GetXMLName()) == "OrthographicSliceView";
 }
 }
 
@@ -109,7 +107,8 @@ bool pqFisheyeLensReaction::startLens()
   pqRenderView* view = LensView(active.activeView());
   if (!IsImage(port) || !view)
   {
-    qWarning("Fisheye Lens needs an image source selected and a Render View active.");
+    qWarning("Fisheye Lens needs an image source selected and a Render View or an Orthographic "
+             "Slice View active.");
     return false;
   }
   pqPipelineSource* input = port->getSource();
@@ -183,8 +182,14 @@ bool pqFisheyeLensReaction::startLens()
     return false;
   }
   vtkSMSourceProxy* filterProxy = vtkSMSourceProxy::SafeDownCast(filter->getProxy());
+  const bool orthographic = IsOrthographicSliceView(view);
   vtkSMPropertyHelper(filterProxy, "SliceOrientation").Set(orientation);
   vtkSMPropertyHelper(filterProxy, "SliceIndex").Set(sliceIndex);
+  if (orthographic)
+  {
+    // The view cuts what it shows at its slice position: it needs the volume around the slice.
+    vtkSMPropertyHelper(filterProxy, "OutputMode").Set(2); // Slice in Volume
+  }
   filterProxy->UpdateVTKObjects();
   // The radius defaults depend on the orientation: take them again for the chosen one.
   filterProxy->UpdatePipelineInformation();
@@ -203,7 +208,8 @@ bool pqFisheyeLensReaction::startLens()
   {
     if (lensRepr->GetProperty("Representation"))
     {
-      vtkSMRepresentationProxy::SetRepresentationType(lensRepr, "Slice");
+      // The Orthographic Slice View's own "Slices"; a Slice representation in a Render View.
+      vtkSMRepresentationProxy::SetRepresentationType(lensRepr, orthographic ? "Slices" : "Slice");
     }
     if (!arrayName.empty())
     {
@@ -228,20 +234,37 @@ bool pqFisheyeLensReaction::startLens()
   }
   controller->Hide(input->getSourceProxy(), port->getPortNumber(), viewProxy);
 
-  // Look at the slice along its normal (XZ as the main job: along +y).
-  vtkSMPropertyHelper(viewProxy, "InteractionMode").Set(vtkPVRenderView::INTERACTION_MODE_2D);
-  viewProxy->UpdateVTKObjects();
-  switch (orientation)
+  if (orthographic)
   {
-    case 1:
-      view->resetViewDirection(1, 0, 0, 0, 0, 1);
-      break;
-    case 2:
-      view->resetViewDirection(0, 1, 0, 0, 0, 1);
-      break;
-    default:
-      view->resetViewDirection(0, 0, -1, 0, 1, 0);
-      break;
+    // The pane of the lens' orientation shows the lens slice: move the view's slice position
+    // there along the normal (pqFisheyeLensPropertyWidget keeps the two together afterwards).
+    double position[3];
+    vtkSMPropertyHelper(viewProxy, "SlicePosition").Get(position, 3);
+    const double* bounds = info->GetBounds();
+    const int n = extent[2 * axis + 1] - extent[2 * axis];
+    const double spacing = n > 0 ? (bounds[2 * axis + 1] - bounds[2 * axis]) / n : 0.0;
+    position[axis] = bounds[2 * axis] + (sliceIndex - extent[2 * axis]) * spacing;
+    vtkSMPropertyHelper(viewProxy, "SlicePosition").Set(position, 3);
+    viewProxy->UpdateVTKObjects();
+    view->resetDisplay();
+  }
+  else
+  {
+    // Look at the slice along its normal (XZ as the main job: along +y).
+    vtkSMPropertyHelper(viewProxy, "InteractionMode").Set(vtkPVRenderView::INTERACTION_MODE_2D);
+    viewProxy->UpdateVTKObjects();
+    switch (orientation)
+    {
+      case 1:
+        view->resetViewDirection(1, 0, 0, 0, 0, 1);
+        break;
+      case 2:
+        view->resetViewDirection(0, 1, 0, 0, 0, 1);
+        break;
+      default:
+        view->resetViewDirection(0, 0, -1, 0, 1, 0);
+        break;
+    }
   }
   END_UNDO_SET();
 

@@ -7,6 +7,7 @@
 #include "vtkFisheyeLensSizing.h"
 #include "vtkObjectFactory.h"
 #include "vtkRenderWindowInteractor.h"
+#include "vtkRenderer.h"
 #include "vtkWidgetCallbackMapper.h"
 #include "vtkWidgetEvent.h"
 
@@ -86,6 +87,17 @@ void vtkFisheyeLensWidget::FireSingleChange()
 }
 
 //------------------------------------------------------------------------------
+bool vtkFisheyeLensWidget::IsEventInLensViewport()
+{
+  if (!this->Interactor)
+  {
+    return false;
+  }
+  const int* pos = this->Interactor->GetEventPosition();
+  return !this->CurrentRenderer || this->CurrentRenderer->IsInViewport(pos[0], pos[1]) != 0;
+}
+
+//------------------------------------------------------------------------------
 bool vtkFisheyeLensWidget::MoveLensToCursor()
 {
   vtkFisheyeLensRepresentation* rep = this->GetLensRepresentation();
@@ -108,7 +120,7 @@ void vtkFisheyeLensWidget::SelectAction(vtkAbstractWidget* w)
 {
   vtkFisheyeLensWidget* self = static_cast<vtkFisheyeLensWidget*>(w);
   vtkFisheyeLensRepresentation* rep = self->GetLensRepresentation();
-  if (!rep || !rep->GetLensVisibility())
+  if (!rep || !rep->GetLensVisibility() || !self->IsEventInLensViewport())
   {
     return;
   }
@@ -153,7 +165,8 @@ void vtkFisheyeLensWidget::MoveAction(vtkAbstractWidget* w)
     return;
   }
   // Follow mode: move the lens but leave the event to the camera too.
-  if (self->FollowCursor && rep->GetLensVisibility() && self->MoveLensToCursor())
+  if (self->FollowCursor && rep->GetLensVisibility() && self->IsEventInLensViewport() &&
+    self->MoveLensToCursor())
   {
     self->FireSingleChange();
   }
@@ -209,7 +222,10 @@ void vtkFisheyeLensWidget::KeyPressAction(vtkAbstractWidget* w)
     }
     else
     {
-      self->MoveLensToCursor();
+      if (self->IsEventInLensViewport())
+      {
+        self->MoveLensToCursor();
+      }
       rep->SetLensVisibility(1);
       self->FollowCursor = 1;
     }

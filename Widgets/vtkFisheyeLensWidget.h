@@ -14,7 +14,10 @@
  * - '+' / '-' (main keyboard and keypad, "equal" with Shift as '+') and Ctrl '+' / Ctrl '-'
  *   apply vtkFisheyeLensSizing (thesis Algorithm 4.3) with the representation's pixel size,
  *   only while the lens is on.
- * The lens settings (Radius, InnerRadius) are kept when the lens is toggled.
+ * The lens settings (Radius, InnerRadius) are kept when the lens is toggled. Mouse events
+ * count only inside the widget's renderer: in a view of several panes (ParaView's Orthographic
+ * Slice View) presses and followed moves in the other panes are left alone, and O there toggles
+ * the lens where it is; the keys work wherever the cursor is.
  *
  * Every change fires StartInteractionEvent, InteractionEvent(s) and EndInteractionEvent, as
  * vtkSphereWidget2 does, so ParaView's property links pick it up: a drag fires one
@@ -96,6 +99,8 @@ protected:
   void FireSingleChange();
   // Put the lens centre at the cursor; false when the cursor misses the slice plane.
   bool MoveLensToCursor();
+  // Whether the event position is in the widget's renderer (a pane of a multi-pane view).
+  bool IsEventInLensViewport();
 
   int WidgetState = Start;
   vtkTypeBool FollowCursor = 0;

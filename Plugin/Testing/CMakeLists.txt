@@ -106,8 +106,12 @@ set_tests_properties(Plugin.GUI.MainJobScene PROPERTIES
 #   pv.FisheyeLensStateRoundTrip   the same from the Filters menu entry, then .pvsm save, Delete
 #                                  All, load: panel values and view (lens widget) restored
 #   pv.FisheyeLensPanel            Re-centre on slice and typed radii move the widget
+#   pv.FisheyeLensOrthographicSliceView
+#                                  the same as FisheyeLensRenderView in the top pane of an
+#                                  Orthographic Slice View (a drag in the 3D pane is left alone)
 set(_fisheye_gui_tests
   FisheyeLensRenderView
+  FisheyeLensOrthographicSliceView
   FisheyeLensStateRoundTrip
   FisheyeLensPanel)
 set(_fisheye_gui_scripts)

@@ -37,7 +37,8 @@ public:
 };
 
 /**
- * 400 x 400 window, 4 display pixels per world unit (parallel scale 50), camera centred on the
+ * 400 x 400 window, 4 display pixels per world unit (parallel scale 50; fewer when the renderer
+ * gets a viewport smaller than the window), camera centred on the
  * image's in-plane centre and looking at the slice plane from the normal's + side (towards -n)
  * or the - side. The lens: Center = image centre on the slice, R = 20, Ri = 15 (world units).
  */
@@ -48,10 +49,15 @@ public:
   static constexpr double ParallelScale = 50.0;
 
   Scene(int orientation, const double bounds[6], const double spacing[3], double slicePosition,
-    bool cameraOnPlusSide = true)
+    bool cameraOnPlusSide = true, const double* viewport = nullptr)
   {
     this->Window->SetSize(Size, Size);
     this->Window->AddRenderer(this->Renderer);
+    if (viewport)
+    {
+      // One pane of a multi-pane view (as ParaView's Orthographic Slice View has).
+      this->Renderer->SetViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
+    }
     this->Interactor->SetRenderWindow(this->Window);
     // No interactor style: the probe below stands in for the camera, so the view never moves.
     this->Interactor->SetInteractorStyle(nullptr);

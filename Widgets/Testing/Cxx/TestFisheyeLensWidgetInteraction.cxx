@@ -205,6 +205,68 @@ void TestNotConsumed(Scene& scene, const std::string& n)
   rep->LensVisibilityOn();
 }
 
+// The widget in one pane of a multi-pane window (the top-left quarter, like the Orthographic
+// Slice View's top pane): presses and followed moves elsewhere in the window are not its own.
+void TestPane()
+{
+  const double phantom[6] = { 0, 95, 0, 11, 0, 95 };
+  const double unit[3] = { 1, 1, 1 };
+  const double topLeft[4] = { 0.0, 0.5, 0.5, 1.0 };
+  Scene scene(vtkFisheyeSliceFrame::XZ, phantom, unit, 5.0, true, topLeft);
+  vtkFisheyeLensRepresentation* rep = scene.Rep;
+  double c[3];
+  Save(rep->GetCenter(), c);
+  int inside[2], moved[2];
+  scene.Offset(c, 2.0, 2.0, inside);
+  scene.Offset(c, 9.0, -4.0, moved);
+  Check(inside[0] < Scene::Size / 2 && inside[1] > Scene::Size / 2, "pane: lens in the pane");
+
+  // A drag in the pane moves the lens by the world amount.
+  scene.Clear();
+  scene.Drag(inside, moved);
+  double expect[3];
+  scene.InPlane(c, 7.0, -6.0, expect);
+  CheckPoint(rep->GetCenter(), expect, 1e-9, "pane: drag in the pane");
+  Check(scene.Passed(vtkCommand::LeftButtonPressEvent) == 0, "pane: press in the lens consumed");
+
+  // The same display offsets in the bottom-right pane (where the 3D view would be): not ours.
+  Save(rep->GetCenter(), c);
+  const int elsewhere[2] = { inside[0] + Scene::Size / 2, inside[1] - Scene::Size / 2 };
+  const int elsewhere2[2] = { moved[0] + Scene::Size / 2, moved[1] - Scene::Size / 2 };
+  scene.Clear();
+  scene.Drag(elsewhere, elsewhere2);
+  CheckPoint(rep->GetCenter(), c, 0.0, "pane: drag in another pane leaves the lens");
+  Check(scene.Passed(vtkCommand::LeftButtonPressEvent) == 1, "pane: press elsewhere passed on");
+  Check(scene.Starts() + scene.Interactions() + scene.Ends() == 0, "pane: no events elsewhere");
+
+  // Follow mode: O in the pane puts the lens at the cursor; moves elsewhere are not followed.
+  rep->LensVisibilityOff();
+  scene.Mouse(vtkCommand::MouseMoveEvent, moved);
+  scene.Key("o", 'o');
+  Check(scene.Widget->GetFollowCursor() == 1, "pane: O starts follow mode");
+  double atCursor[3];
+  scene.InPlane(c, 2.0, 2.0, atCursor); // moved = old centre + (9, -4) = c + (2, 2)
+  CheckPoint(rep->GetCenter(), atCursor, 1e-9, "pane: O in the pane puts the lens at the cursor");
+  Save(rep->GetCenter(), atCursor);
+  scene.Mouse(vtkCommand::MouseMoveEvent, elsewhere);
+  CheckPoint(rep->GetCenter(), atCursor, 0.0, "pane: a move in another pane is not followed");
+  scene.Mouse(vtkCommand::MouseMoveEvent, inside);
+  double followed[3];
+  scene.InPlane(c, -5.0, 8.0, followed); // inside = old centre + (2, 2) = c + (2 - 7, 2 + 6)
+  CheckPoint(rep->GetCenter(), followed, 1e-9, "pane: a move in the pane is followed");
+  // O with the cursor in another pane: off, then on where the lens was (not at the cursor).
+  scene.Mouse(vtkCommand::MouseMoveEvent, elsewhere);
+  scene.Key("o", 'o');
+  Check(rep->GetLensVisibility() == 0, "pane: O elsewhere turns the lens off");
+  scene.Key("o", 'o');
+  Check(rep->GetLensVisibility() == 1, "pane: O elsewhere turns it on again");
+  CheckPoint(rep->GetCenter(), followed, 1e-9, "pane: O elsewhere keeps the lens where it was");
+  // The keys work wherever the cursor is.
+  const double r = rep->GetRadius();
+  scene.Key("plus", '+');
+  CheckNear(rep->GetRadius(), r + 10.0, 1e-9, "pane: + with the cursor in another pane");
+}
+
 void Run(int orientation, const double bounds[6], const double spacing[3], double slice, double px,
   const std::string& n)
 {
@@ -228,6 +290,7 @@ int main(int, char*[])
   const double bounds[6] = { 0, 50, 0, 25, 0, 20 };
   const double spacing[3] = { 0.5, 0.25, 2.0 };
   Run(vtkFisheyeSliceFrame::XY, bounds, spacing, 10.0, 0.25, "XY px 0.25");
+  TestPane();
   const int failures = FisheyeTest::Failures();
   std::cout << "TestFisheyeLensWidgetInteraction: " << failures << " failure(s)" << std::endl;
   return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
