@@ -17,7 +17,8 @@
  * (measured by the tests and the benchmark).
  *
  * Positions come out as continuous slice-local indices (0 .. nu - 1, 0 .. nv - 1) ready for
- * vtkFisheyeSliceResampler. Pure maths: no pipeline code; ComputeRow() is read-only and safe to
+ * vtkFisheyeSliceResampler. The interpolation along u has an AVX2 version chosen by Build() at run
+ * time (vtkFisheyeSimd) that gives the scalar loop's positions bit for bit. Pure maths: no pipeline code; ComputeRow() is read-only and safe to
  * call from several threads.
  */
 

@@ -271,17 +271,21 @@ void LinearScalarRow(const vtkFisheyeSliceResampler& r, int row, const float* po
 
 #if FISHEYE_RESAMPLER_X86_SIMD
 //------------------------------------------------------------------------------
-// AVX2 version of LinearScalarColumns for float and unsigned short, 8 columns per step, for
-// StrideU == 1, NU >= 2, an output row of unit stride and input indices that fit in 32 bits
-// (LinearVectorRowFunction()). The samples i0 and i0 + 1 of a row (both inside the row) are read
-// as one 64-bit (float) or 32-bit (unsigned short) load per column and row, element by element:
-// on the machines measured (AMD EPYC) that beats the AVX2 and AVX-512 gather instructions.
+// AVX2 version of LinearScalarColumns for float and the 8- and 16-bit integer types, 8 columns
+// per step, for StrideU == 1, NU >= 2, an output row of unit stride and input indices that fit in
+// 32 bits (LinearVectorRowFunction()). The samples i0 and i0 + 1 of a row (both inside the row)
+// are read as one 2 * sizeof(T)-byte load per column and row, element by element: on the
+// machines measured (AMD EPYC) that beats the AVX2 and AVX-512 gather instructions.
 
 // The sample pair (p[0], p[1]) as one integer.
 template <typename T>
-inline typename std::conditional<sizeof(T) == 4, long long, int>::type LoadPair(const T* p)
+using PairBits = typename std::conditional<sizeof(T) == 4, long long,
+  typename std::conditional<sizeof(T) == 2, int, unsigned short>::type>::type;
+
+template <typename T>
+inline PairBits<T> LoadPair(const T* p)
 {
-  typename std::conditional<sizeof(T) == 4, long long, int>::type v;
+  PairBits<T> v;
   std::memcpy(&v, p, sizeof(v));
   return v;
 }
@@ -309,16 +313,28 @@ __attribute__((target("avx2"))) inline void LoadPairs(
     _mm256_castps_pd(_mm256_shuffle_ps(a, b, _MM_SHUFFLE(3, 1, 3, 1))), 0xD8));
 }
 
+template <typename T>
 __attribute__((target("avx2"))) inline void LoadPairs(
-  const unsigned short* in, __m256i index, __m256& v0, __m256& v1)
+  const T* in, __m256i index, __m256& v0, __m256& v1)
 {
   alignas(32) int k[8];
   _mm256_store_si256(reinterpret_cast<__m256i*>(k), index);
+  // Lane c: the pair's bits (p[0] low, p[1] above it), then each sample sign- or zero-extended.
   const __m256i d = _mm256_setr_epi32(LoadPair(in + k[0]), LoadPair(in + k[1]), LoadPair(in + k[2]),
     LoadPair(in + k[3]), LoadPair(in + k[4]), LoadPair(in + k[5]), LoadPair(in + k[6]),
     LoadPair(in + k[7]));
-  v0 = _mm256_cvtepi32_ps(_mm256_and_si256(d, _mm256_set1_epi32(0xFFFF)));
-  v1 = _mm256_cvtepi32_ps(_mm256_srli_epi32(d, 16));
+  constexpr int bits = 8 * sizeof(T);
+  if constexpr (std::is_signed<T>::value)
+  {
+    v0 = _mm256_cvtepi32_ps(_mm256_srai_epi32(_mm256_slli_epi32(d, 32 - bits), 32 - bits));
+    v1 = _mm256_cvtepi32_ps(_mm256_srai_epi32(_mm256_slli_epi32(d, 32 - 2 * bits), 32 - bits));
+  }
+  else
+  {
+    const __m256i mask = _mm256_set1_epi32((1 << bits) - 1);
+    v0 = _mm256_cvtepi32_ps(_mm256_and_si256(d, mask));
+    v1 = _mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srli_epi32(d, bits), mask));
+  }
 }
 
 // Samples p[rel[0..7]] of the 8 samples from p on (a window of the row).
@@ -327,9 +343,20 @@ __attribute__((target("avx2"))) inline __m256 WindowSamples(const float* p, __m2
   return _mm256_permutevar8x32_ps(_mm256_loadu_ps(p), rel);
 }
 
-__attribute__((target("avx2"))) inline __m256 WindowSamples(const unsigned short* p, __m256i rel)
+template <typename T>
+__attribute__((target("avx2"))) inline __m256 WindowSamples(const T* p, __m256i rel)
 {
-  const __m256i w = _mm256_cvtepu16_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p)));
+  __m256i w;
+  if constexpr (sizeof(T) == 2)
+  {
+    const __m128i raw = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p));
+    w = std::is_signed<T>::value ? _mm256_cvtepi16_epi32(raw) : _mm256_cvtepu16_epi32(raw);
+  }
+  else
+  {
+    const __m128i raw = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(p));
+    w = std::is_signed<T>::value ? _mm256_cvtepi8_epi32(raw) : _mm256_cvtepu8_epi32(raw);
+  }
   return _mm256_cvtepi32_ps(_mm256_permutevar8x32_epi32(w, rel));
 }
 
@@ -338,12 +365,25 @@ __attribute__((target("avx2"))) inline void StoreSamples(float* out, __m256 v)
   _mm256_storeu_ps(out, v);
 }
 
-__attribute__((target("avx2"))) inline void StoreSamples(unsigned short* out, __m256 v)
+template <typename T>
+__attribute__((target("avx2"))) inline void StoreSamples(T* out, __m256 v)
 {
-  // floor(v + 0.5) as the scalar loop; the values are in [0, 65535].
+  // floor(v + 0.5) as the scalar loop; linear interpolation keeps the values in T's range, so
+  // the saturating packs below never saturate.
   const __m256i t = _mm256_cvttps_epi32(_mm256_floor_ps(_mm256_add_ps(v, _mm256_set1_ps(0.5f))));
-  const __m256i packed = _mm256_permute4x64_epi64(_mm256_packus_epi32(t, t), 0xD8);
-  _mm_storeu_si128(reinterpret_cast<__m128i*>(out), _mm256_castsi256_si128(packed));
+  const __m256i packed =
+    std::is_signed<T>::value ? _mm256_packs_epi32(t, t) : _mm256_packus_epi32(t, t);
+  const __m128i words = _mm256_castsi256_si128(_mm256_permute4x64_epi64(packed, 0xD8));
+  if constexpr (sizeof(T) == 2)
+  {
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(out), words);
+  }
+  else
+  {
+    const __m128i bytes =
+      std::is_signed<T>::value ? _mm_packs_epi16(words, words) : _mm_packus_epi16(words, words);
+    _mm_storel_epi64(reinterpret_cast<__m128i*>(out), bytes);
+  }
 }
 
 template <typename T>
@@ -414,7 +454,7 @@ vtkFisheyeSliceResampler::RowFunction LinearVectorRowFunction(
   const vtkFisheyeSliceResampler::Slice& s, const vtkFisheyeSliceResampler::Slice& o)
 {
 #if FISHEYE_RESAMPLER_X86_SIMD
-  if constexpr (std::is_same<T, float>::value || std::is_same<T, unsigned short>::value)
+  if constexpr (std::is_same<T, float>::value || (std::is_integral<T>::value && sizeof(T) <= 2))
   {
     const long long last = static_cast<long long>(s.NumberOfU) * s.StrideU +
       static_cast<long long>(s.NumberOfV) * s.StrideV;

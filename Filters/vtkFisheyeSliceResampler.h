@@ -12,6 +12,10 @@
  * take a typed path (ResampleRow() may then run on several rows at once), other vtkDataArray
  * layouts a generic one through the virtual API (one thread only: see IsThreadSafe()). Integer
  * results are rounded and clamped to the type's range (cubic interpolation can overshoot).
+ *
+ * The lens' common case, linear interpolation of one float or unsigned short component along a
+ * unit u stride, has an AVX2 version chosen by Prepare() at run time (vtkFisheyeSimd) that gives
+ * the scalar loop's results bit for bit.
  */
 
 #ifndef vtkFisheyeSliceResampler_h

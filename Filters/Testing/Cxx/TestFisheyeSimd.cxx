@@ -1,8 +1,8 @@
 // The row kernels' vector versions (vtkFisheyeSimd) against their scalar versions, bit for bit:
-// vtkFisheyeSliceResampler (float and unsigned short, linear, widths that are and are not
-// multiples of the vector width, slices inside volumes, positions outside the slice and NaN),
-// vtkFisheyeDisplacementGrid positions for several lenses, and vtkFisheyeSliceFilter's output.
-// On a processor without AVX2 only the scalar versions exist and the test says so.
+// vtkFisheyeSliceResampler (float and the 8- and 16-bit integer types, linear, widths that are and
+// are not multiples of the vector width, slices inside volumes, positions outside the slice and
+// NaN), vtkFisheyeDisplacementGrid positions for several lenses, and vtkFisheyeSliceFilter's
+// output. On a processor without AVX2 only the scalar versions exist and the test says so.
 #include "FisheyeTestUtilities.h"
 
 #include "vtkFisheyeDisplacementGrid.h"
@@ -12,8 +12,6 @@
 #include "vtkFisheyeSliceFrame.h"
 #include "vtkFisheyeSliceResampler.h"
 #include "vtkFisheyeThinPlateSplineMapping.h"
-#include "vtkFloatArray.h"
-#include "vtkUnsignedShortArray.h"
 
 #include <cstdlib>
 #include <cstring>
@@ -123,18 +121,24 @@ void TestResampler(int level)
       }
     }
     const vtkIdType tuples = static_cast<vtkIdType>(c.NX) * c.NY * c.NZ;
-    vtkNew<vtkFloatArray> f;
-    vtkNew<vtkUnsignedShortArray> u;
-    f->SetNumberOfTuples(tuples);
-    u->SetNumberOfTuples(tuples);
-    std::uniform_int_distribution<int> value(0, 65535);
-    for (vtkIdType t = 0; t < tuples; ++t)
+    // Every type with a vector kernel, values over the type's whole range and at its ends.
+    std::vector<vtkSmartPointer<vtkDataArray>> arrays;
+    for (int type :
+      { VTK_FLOAT, VTK_UNSIGNED_SHORT, VTK_SHORT, VTK_UNSIGNED_CHAR, VTK_SIGNED_CHAR, VTK_CHAR })
     {
-      const int v = (t % 7 == 0) ? (t % 2 ? 65535 : 0) : value(random);
-      u->SetValue(t, static_cast<unsigned short>(v));
-      f->SetValue(t, static_cast<float>(v) * 0.37f - 1000.0f);
+      auto a = vtkSmartPointer<vtkDataArray>::Take(vtkDataArray::CreateDataArray(type));
+      a->SetNumberOfTuples(tuples);
+      const double lo = type == VTK_FLOAT ? -1000.0 : a->GetDataTypeMin();
+      const double hi = type == VTK_FLOAT ? 23000.0 : a->GetDataTypeMax();
+      std::uniform_real_distribution<double> value(0.0, 1.0);
+      for (vtkIdType t = 0; t < tuples; ++t)
+      {
+        const double v = (t % 7 == 0) ? (t % 2 ? hi : lo) : lo + (hi - lo) * value(random);
+        a->SetComponent(t, 0, type == VTK_FLOAT ? v : std::floor(v));
+      }
+      arrays.push_back(a);
     }
-    for (vtkDataArray* in : { static_cast<vtkDataArray*>(f), static_cast<vtkDataArray*>(u) })
+    for (vtkDataArray* in : arrays)
     {
       for (int field = 0; field < 2; ++field)
       {
@@ -208,9 +212,19 @@ void TestFilter(int level)
   const int ext[6] = { 0, 410, 0, 333, 0, 0 };
   const double origin[3] = { 1.5, -2.0, 0.0 };
   const double spacing[3] = { 0.7, 0.7, 1.0 };
-  for (int type : { VTK_FLOAT, VTK_UNSIGNED_SHORT })
+  for (int type : { VTK_FLOAT, VTK_UNSIGNED_SHORT, VTK_SHORT, VTK_UNSIGNED_CHAR })
   {
-    auto image = MakeImage(ext, origin, spacing, type, 1, Pattern);
+    // The test pattern (about 5000 .. 45000) scaled to the type's range.
+    vtkSmartPointer<vtkDataArray> probe =
+      vtkSmartPointer<vtkDataArray>::Take(vtkDataArray::CreateDataArray(type));
+    const double lo = type == VTK_FLOAT ? 0.0 : probe->GetDataTypeMin();
+    const double hi = type == VTK_FLOAT ? 50000.0 : probe->GetDataTypeMax();
+    auto image = MakeImage(ext, origin, spacing, type, 1,
+      [lo, hi](int i, int j, int k, int c)
+      {
+        const double t = std::min(1.0, std::max(0.0, (Pattern(i, j, k, c) - 5000.0) / 40000.0));
+        return std::floor(lo + (hi - lo) * t);
+      });
     vtkSmartPointer<vtkDataArray> outputs[2];
     for (int pass = 0; pass < 2; ++pass)
     {
