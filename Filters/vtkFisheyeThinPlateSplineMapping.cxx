@@ -144,8 +144,17 @@ void vtkFisheyeThinPlateSplineMapping::Map(
       dx[k] = a[0] + a[1] * x[k] + a[2] * y[k];
       dy[k] = a[3] + a[4] * x[k] + a[5] * y[k];
     }
-    vtkFisheyeThinPlateSplineKernel::Accumulate(
-      this->Count, this->SourceU, this->SourceV, this->WeightU, this->WeightV, m, x, y, dx, dy);
+    // Padded to a multiple of 8 points (copies of the last, results unused): the kernel's vector
+    // loop then has no scalar remainder (whose logarithms cost several times more per point).
+    const int padded = std::min(Block, (m + 7) / 8 * 8);
+    for (int k = m; k < padded; ++k)
+    {
+      x[k] = x[m - 1];
+      y[k] = y[m - 1];
+      dx[k] = dy[k] = 0.0;
+    }
+    vtkFisheyeThinPlateSplineKernel::Accumulate(this->Count, this->SourceU, this->SourceV,
+      this->WeightU, this->WeightV, padded, x, y, dx, dy);
     for (int k = 0; k < m; ++k)
     {
       // Written after reading: the outputs may alias the inputs (Map(u, v, out)).
