@@ -35,7 +35,8 @@ pxm = servermanager.ProxyManager().SMProxyManager
 for group, name, cls in (
         ("3d_widget_representations", "FisheyeLensRepresentation", "vtkFisheyeLensRepresentation"),
         ("3d_widgets", "FisheyeLensWidget", "vtkFisheyeLensWidget"),
-        ("representations", "FisheyeLensWidgetRepresentation", "vtk3DWidgetRepresentation")):
+        ("representations", "FisheyeLensWidgetRepresentation",
+         "vtkFisheyeLens3DWidgetRepresentation")):
     prototype = pxm.GetPrototypeProxy(group, name)
     ft.check(prototype is not None and prototype.GetVTKClassName() == cls,
              "proxy %s/%s exists, class %s" % (group, name, cls))

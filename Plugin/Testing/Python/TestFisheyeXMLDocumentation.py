@@ -8,7 +8,7 @@ Fails when
   are not exactly the ones issue 2 asks for, or two properties get the same name;
 - the enumerations and defaults differ from the documented ones
   (SliceOrientation XY|YZ|XZ = XY, Interpolation Nearest|Linear|Cubic = Linear,
-  OutputMode Slice|Volume = Slice, LensEnabled boolean = 1);
+  OutputMode Slice|Volume|Slice in Volume = Slice, LensEnabled boolean = 1);
 - SliceIndex, Center, Radius or InnerRadius do not take their defaults from the input
   (a range domain fed by an information_only property).
 """
@@ -24,7 +24,7 @@ EXPECTED_NAMES = {"Input", "SliceOrientation", "SliceIndex", "Center", "Radius",
 EXPECTED_ENUMS = {
     "SliceOrientation": ([("0", "XY"), ("1", "YZ"), ("2", "XZ")], "0"),
     "Interpolation": ([("0", "Nearest"), ("1", "Linear"), ("2", "Cubic")], "1"),
-    "OutputMode": ([("0", "Slice"), ("1", "Volume")], "0"),
+    "OutputMode": ([("0", "Slice"), ("1", "Volume"), ("2", "Slice in Volume")], "0"),
 }
 INPUT_DERIVED = {"SliceIndex": "IntRangeDomain", "Center": "DoubleRangeDomain",
                  "Radius": "DoubleRangeDomain", "InnerRadius": "DoubleRangeDomain"}
