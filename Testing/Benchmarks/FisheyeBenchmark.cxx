@@ -22,6 +22,7 @@
  */
 
 #include "vtkFisheyeLensLandmarks.h"
+#include "vtkFisheyeSimd.h"
 #include "vtkFisheyeSliceFilter.h"
 #include "vtkFisheyeSliceFrame.h"
 #include "vtkFisheyeThinPlateSplineMapping.h"
@@ -1653,6 +1654,10 @@ int main(int argc, char* argv[])
        << ", vtkMultiThreader global maximum " << defaultGlobalMax
        << (smpEnv ? std::string(", VTK_SMP_BACKEND_IN_USE=") + smpEnv : std::string(""))
        << ", STDThread backend " << (haveStdThread ? "available" : "NOT available") << "\n";
+    os << "  lens row kernels: " << vtkFisheyeSimd::GetLevelName(vtkFisheyeSimd::GetLevel())
+       << " (processor supports "
+       << vtkFisheyeSimd::GetLevelName(vtkFisheyeSimd::GetSupportedLevel())
+       << "; FISHEYE_LENS_SIMD=scalar forces the scalar loops)\n";
     os << "\n";
   }
 
