@@ -4,6 +4,7 @@
 #include <atomic>
 #include <condition_variable>
 #include <mutex>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -38,10 +39,18 @@ public:
   {
     {
       std::lock_guard<std::mutex> lock(this->Mutex);
-      while (static_cast<int>(this->Workers.size()) < helpers)
+      try
       {
-        this->Workers.emplace_back([this] { this->Work(); });
+        while (static_cast<int>(this->Workers.size()) < helpers)
+        {
+          this->Workers.emplace_back([this] { this->Work(); });
+        }
       }
+      catch (const std::system_error&)
+      {
+        // No more threads to be had: run on those there are.
+      }
+      helpers = std::min(helpers, static_cast<int>(this->Workers.size()));
       this->Fn = &fn;
       this->Begin = begin;
       this->End = end;
