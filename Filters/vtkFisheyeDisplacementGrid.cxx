@@ -155,18 +155,57 @@ void vtkFisheyeDisplacementGrid::Build(const Mapping& mapping, const vtkFisheyeS
   for (const auto& l : levels)
   {
     Level level;
-    this->BuildLevel(level, l.Step, l.Reach, ci, cj, mapping, threads);
-    if (level.PixelEnd[0] > level.Pixel0[0] && level.PixelEnd[1] > level.Pixel0[1])
+    if (this->LayoutLevel(level, l.Step, l.Reach, ci, cj))
     {
       this->Levels.push_back(std::move(level));
     }
   }
-  this->BuildExact(mapping, singularities, threads);
+  std::vector<std::pair<int, ExactPixel*>> exact;
+  this->LayoutExact(singularities, exact);
+
+  // All the mapping evaluations in one parallel loop (one start-up of the threads per lens
+  // move): items [0, rows) are the levels' node rows, then chunks of exact pixels.
+  constexpr int ExactChunk = 128;
+  int rows = 0;
+  int widest = ExactChunk;
+  for (const Level& level : this->Levels)
+  {
+    rows += level.Nodes[1];
+    widest = std::max(widest, level.Nodes[0]);
+  }
+  const vtkIdType chunks = (static_cast<vtkIdType>(exact.size()) + ExactChunk - 1) / ExactChunk;
+  vtkFisheyeParallel::For(0, rows + chunks, threads, 1,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      std::vector<double> buffers(4 * static_cast<size_t>(widest));
+      double* b = buffers.data();
+      for (vtkIdType item = begin; item < end; ++item)
+      {
+        if (item < rows)
+        {
+          int nj = static_cast<int>(item);
+          size_t l = 0;
+          while (nj >= this->Levels[l].Nodes[1])
+          {
+            nj -= this->Levels[l++].Nodes[1];
+          }
+          this->EvaluateLevelRow(
+            this->Levels[l], nj, mapping, b, b + widest, b + 2 * widest, b + 3 * widest);
+        }
+        else
+        {
+          const size_t first = static_cast<size_t>(item - rows) * ExactChunk;
+          const size_t last = std::min(exact.size(), first + ExactChunk);
+          this->EvaluateExact(exact.data() + first, static_cast<int>(last - first), mapping, b,
+            b + widest, b + 2 * widest, b + 3 * widest);
+        }
+      }
+    });
 }
 
 //------------------------------------------------------------------------------
-void vtkFisheyeDisplacementGrid::BuildExact(
-  const Mapping& mapping, const std::vector<Singularity>& singularities, int threads)
+void vtkFisheyeDisplacementGrid::LayoutExact(
+  const std::vector<Singularity>& singularities, std::vector<std::pair<int, ExactPixel*>>& pixels)
 {
   const vtkFisheyeSliceFrame& frame = this->Frame;
   const int* local = frame.GetLocalExtent();
@@ -205,7 +244,7 @@ void vtkFisheyeDisplacementGrid::BuildExact(
                 [](const ExactPixel& a, const ExactPixel& b) { return a.Column == b.Column; }),
       row.end());
   }
-  std::vector<std::pair<int, ExactPixel*>> pixels;
+  pixels.clear();
   for (int j = 0; j < this->NumberOfV; ++j)
   {
     for (ExactPixel& e : this->Exact[j])
@@ -214,25 +253,26 @@ void vtkFisheyeDisplacementGrid::BuildExact(
     }
   }
   this->NumberOfExact = static_cast<long long>(pixels.size());
+}
 
-  vtkFisheyeParallel::For(0, static_cast<vtkIdType>(pixels.size()), threads, 256,
-    [&](vtkIdType begin, vtkIdType end)
-    {
-      const int n = static_cast<int>(end - begin);
-      std::vector<double> u(n), v(n), pu(n), pv(n);
-      for (int k = 0; k < n; ++k)
-      {
-        u[k] = frame.IndexToU(local[0] + pixels[begin + k].second->Column);
-        v[k] = frame.IndexToV(local[2] + pixels[begin + k].first);
-      }
-      mapping(n, u.data(), v.data(), pu.data(), pv.data());
-      for (int k = 0; k < n; ++k)
-      {
-        ExactPixel& e = *pixels[begin + k].second;
-        e.Position[0] = static_cast<float>(frame.UToIndex(pu[k]) - local[0]);
-        e.Position[1] = static_cast<float>(frame.VToIndex(pv[k]) - local[2]);
-      }
-    });
+//------------------------------------------------------------------------------
+void vtkFisheyeDisplacementGrid::EvaluateExact(const std::pair<int, ExactPixel*>* pixels, int n,
+  const Mapping& mapping, double* u, double* v, double* pu, double* pv) const
+{
+  const vtkFisheyeSliceFrame& frame = this->Frame;
+  const int* local = frame.GetLocalExtent();
+  for (int k = 0; k < n; ++k)
+  {
+    u[k] = frame.IndexToU(local[0] + pixels[k].second->Column);
+    v[k] = frame.IndexToV(local[2] + pixels[k].first);
+  }
+  mapping(n, u, v, pu, pv);
+  for (int k = 0; k < n; ++k)
+  {
+    ExactPixel& e = *pixels[k].second;
+    e.Position[0] = static_cast<float>(frame.UToIndex(pu[k]) - local[0]);
+    e.Position[1] = static_cast<float>(frame.VToIndex(pv[k]) - local[2]);
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -268,8 +308,8 @@ vtkFisheyeDisplacementGrid::ThinPlateSplineSingularities(const vtkFisheyeLensLan
 }
 
 //------------------------------------------------------------------------------
-void vtkFisheyeDisplacementGrid::BuildLevel(
-  Level& level, int step, double reach, double ci, double cj, const Mapping& mapping, int threads)
+bool vtkFisheyeDisplacementGrid::LayoutLevel(
+  Level& level, int step, double reach, double ci, double cj) const
 {
   // The square around (ci, cj) that holds the disc of radius `reach`, clipped to the slice.
   const auto clampPixel = [](double x, int n)
@@ -290,7 +330,7 @@ void vtkFisheyeDisplacementGrid::BuildLevel(
   }
   if (level.PixelEnd[0] <= level.Pixel0[0] || level.PixelEnd[1] <= level.Pixel0[1])
   {
-    return;
+    return false;
   }
 
   // Steps in px (the smaller spacing): fewer index steps along a coarser axis.
@@ -310,31 +350,31 @@ void vtkFisheyeDisplacementGrid::BuildLevel(
   }
   level.Displacement.resize(2 * static_cast<size_t>(level.Nodes[0]) * level.Nodes[1]);
 
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkFisheyeDisplacementGrid::EvaluateLevelRow(
+  Level& level, int nj, const Mapping& mapping, double* u, double* v, double* pu, double* pv) const
+{
   const int* local = this->Frame.GetLocalExtent();
   const vtkFisheyeSliceFrame& frame = this->Frame;
-  vtkFisheyeParallel::For(0, level.Nodes[1], threads, 8,
-    [&](vtkIdType begin, vtkIdType end)
-    {
-      const int nu = level.Nodes[0];
-      std::vector<double> u(nu), v(nu), pu(nu), pv(nu);
-      for (int ni = 0; ni < nu; ++ni)
-      {
-        u[ni] = frame.IndexToU(local[0] + level.Pixel0[0] + (ni - 1.0) * level.Step[0]);
-      }
-      for (vtkIdType nj = begin; nj < end; ++nj)
-      {
-        const double pj = level.Pixel0[1] + (static_cast<double>(nj) - 1.0) * level.Step[1];
-        std::fill(v.begin(), v.end(), frame.IndexToV(local[2] + pj));
-        mapping(nu, u.data(), v.data(), pu.data(), pv.data());
-        float* d = level.Displacement.data() + 2 * nj * nu;
-        for (int ni = 0; ni < nu; ++ni)
-        {
-          const double pi = level.Pixel0[0] + (ni - 1.0) * level.Step[0];
-          d[2 * ni] = static_cast<float>(frame.UToIndex(pu[ni]) - local[0] - pi);
-          d[2 * ni + 1] = static_cast<float>(frame.VToIndex(pv[ni]) - local[2] - pj);
-        }
-      }
-    });
+  const int nu = level.Nodes[0];
+  const double pj = level.Pixel0[1] + (static_cast<double>(nj) - 1.0) * level.Step[1];
+  const double vj = frame.IndexToV(local[2] + pj);
+  for (int ni = 0; ni < nu; ++ni)
+  {
+    u[ni] = frame.IndexToU(local[0] + level.Pixel0[0] + (ni - 1.0) * level.Step[0]);
+    v[ni] = vj;
+  }
+  mapping(nu, u, v, pu, pv);
+  float* d = level.Displacement.data() + 2 * static_cast<size_t>(nj) * nu;
+  for (int ni = 0; ni < nu; ++ni)
+  {
+    const double pi = level.Pixel0[0] + (ni - 1.0) * level.Step[0];
+    d[2 * ni] = static_cast<float>(frame.UToIndex(pu[ni]) - local[0] - pi);
+    d[2 * ni + 1] = static_cast<float>(frame.VToIndex(pv[ni]) - local[2] - pj);
+  }
 }
 
 //------------------------------------------------------------------------------

@@ -18,8 +18,8 @@
  *
  * Positions come out as continuous slice-local indices (0 .. nu - 1, 0 .. nv - 1) ready for
  * vtkFisheyeSliceResampler. The interpolation along u has an AVX2 version chosen by Build() at run
- * time (vtkFisheyeSimd) that gives the scalar loop's positions bit for bit. Pure maths: no pipeline code; ComputeRow() is read-only and safe to
- * call from several threads.
+ * time (vtkFisheyeSimd) that gives the scalar loop's positions bit for bit. Pure maths: no pipeline
+ * code; ComputeRow() is read-only and safe to call from several threads.
  */
 
 #ifndef vtkFisheyeDisplacementGrid_h
@@ -29,6 +29,7 @@
 #include "vtkFisheyeSliceFrame.h"     // for vtkFisheyeSliceFrame member
 
 #include <functional> // for std::function
+#include <utility>    // for std::pair
 #include <vector>     // for std::vector
 
 class vtkFisheyeLensLandmarks;
@@ -90,10 +91,16 @@ private:
     float Position[2];
   };
 
-  void BuildLevel(Level& level, int step, double reach, double ci, double cj,
-    const Mapping& mapping, int threads);
-  void BuildExact(
-    const Mapping& mapping, const std::vector<Singularity>& singularities, int threads);
+  // Set up a level's nodes and weights (false: the level covers no pixel), then evaluate its
+  // node row nj into Displacement (u, v, pu, pv: buffers of Nodes[0] doubles).
+  bool LayoutLevel(Level& level, int step, double reach, double ci, double cj) const;
+  void EvaluateLevelRow(Level& level, int nj, const Mapping& mapping, double* u, double* v,
+    double* pu, double* pv) const;
+  // Set up the exact pixels (Exact) and list them with their rows, then evaluate n of them.
+  void LayoutExact(const std::vector<Singularity>& singularities,
+    std::vector<std::pair<int, ExactPixel*>>& pixels);
+  void EvaluateExact(const std::pair<int, ExactPixel*>* pixels, int n, const Mapping& mapping,
+    double* u, double* v, double* pu, double* pv) const;
   void InterpolateRow(const Level& level, int row, int first, int last, float* positions) const;
 
   vtkFisheyeSliceFrame Frame;
