@@ -6,6 +6,9 @@
  * ParaView's shipped threading (Sequential vtkSMPTools, vtkMultiThreader capped at 1).
  *
  * Usage: fisheye-profile [size (2048)] [float|uint16 (float)] [threads (0 = all)] [moves (20)]
+ *                        [xy|xz|yz (xy)]
+ * xy: one size x size slice; xz and yz: the middle slice of a volume 4 samples thick along the
+ * slice normal (so that the slice is read in place with its volume strides).
  * Prints the median, min and max ms per move (move 0, the warm-up, is not counted).
  */
 #include "vtkFisheyeSliceFilter.h"
@@ -25,16 +28,23 @@
 namespace
 {
 template <typename T>
-void Fill(vtkImageData* image, int n)
+void Fill(vtkImageData* image)
 {
+  const int* d = image->GetDimensions();
   T* p = static_cast<T*>(image->GetScalarPointer());
-  for (int j = 0; j < n; ++j)
+  for (int k = 0; k < d[2]; ++k)
   {
-    for (int i = 0; i < n; ++i)
+    for (int j = 0; j < d[1]; ++j)
     {
-      const double v =
-        0.5 + 0.25 * std::sin(0.05 * i) * std::cos(0.037 * j) + 0.2 * std::sin(0.31 * i + 0.17 * j);
-      p[static_cast<size_t>(j) * n + i] = static_cast<T>(60000.0 * v);
+      for (int i = 0; i < d[0]; ++i)
+      {
+        // The pattern over the slice's two in-plane axes (the long ones).
+        const int a = d[0] > 4 ? i : j;
+        const int b = d[0] > 4 ? (d[1] > 4 ? j : k) : k;
+        const double v = 0.5 + 0.25 * std::sin(0.05 * a) * std::cos(0.037 * b) +
+          0.2 * std::sin(0.31 * a + 0.17 * b);
+        *p++ = static_cast<T>(60000.0 * v);
+      }
     }
   }
 }
@@ -46,9 +56,13 @@ int main(int argc, char* argv[])
   const bool isFloat = argc > 2 ? std::strcmp(argv[2], "uint16") != 0 : true;
   const int threads = argc > 3 ? std::atoi(argv[3]) : 0;
   const int moves = argc > 4 ? std::atoi(argv[4]) : 20;
+  const char* orientation = argc > 5 ? argv[5] : "xy";
+  const int normal = std::strcmp(orientation, "yz") == 0 ? 0
+    : std::strcmp(orientation, "xz") == 0                ? 1
+                                                         : 2;
   if (n < 16 || moves < 1)
   {
-    std::fprintf(stderr, "usage: %s [size] [float|uint16] [threads] [moves]\n", argv[0]);
+    std::fprintf(stderr, "usage: %s [size] [float|uint16] [threads] [moves] [xy|xz|yz]\n", argv[0]);
     return EXIT_FAILURE;
   }
   vtkMultiThreader::SetGlobalMaximumNumberOfThreads(1);
@@ -56,32 +70,40 @@ int main(int argc, char* argv[])
 
   const double spacing = 10.5;
   vtkNew<vtkImageData> image;
-  image->SetExtent(0, n - 1, 0, n - 1, 0, 0);
+  int extent[6] = { 0, n - 1, 0, n - 1, 0, n - 1 };
+  extent[2 * normal + 1] = normal == 2 ? 0 : 3;
+  image->SetExtent(extent);
   image->SetSpacing(spacing, spacing, spacing);
   image->SetOrigin(-1234.5, 567.25, 0.0);
   image->AllocateScalars(isFloat ? VTK_FLOAT : VTK_UNSIGNED_SHORT, 1);
   if (isFloat)
   {
-    Fill<float>(image, n);
+    Fill<float>(image);
   }
   else
   {
-    Fill<unsigned short>(image, n);
+    Fill<unsigned short>(image);
   }
 
   const double radius = std::min(80.0, 0.4 * n) * spacing;
   vtkNew<vtkFisheyeSliceFilter> filter;
   filter->SetInputData(image);
-  filter->SetSliceOrientationToXY();
-  filter->SetSliceIndex(0);
+  filter->SetSliceOrientation(normal == 2 ? vtkFisheyeSliceFilter::SLICE_XY
+      : normal == 1                       ? vtkFisheyeSliceFilter::SLICE_XZ
+                                          : vtkFisheyeSliceFilter::SLICE_YZ);
+  filter->SetSliceIndex(normal == 2 ? 0 : 1);
   filter->SetOutputMode(vtkFisheyeSliceFilter::OUTPUT_SLICE);
   filter->SetInterpolation(vtkFisheyeSliceFilter::INTERPOLATION_LINEAR);
   filter->SetRadius(radius);
   filter->SetInnerRadius(radius * 7.0 / 8.0);
   filter->SetNumberOfThreads(threads);
 
-  const double c0 = -1234.5 + 0.5 * (n - 1) * spacing;
-  const double c1 = 567.25 + 0.5 * (n - 1) * spacing;
+  // In-plane centre (c0, c1) along the slice's u and v axes.
+  const double origin[3] = { -1234.5, 567.25, 0.0 };
+  const int axisU = normal == 0 ? 1 : 0;
+  const int axisV = normal == 2 ? 1 : 2;
+  const double c0 = origin[axisU] + 0.5 * (n - 1) * spacing;
+  const double c1 = origin[axisV] + 0.5 * (n - 1) * spacing;
   std::vector<double> ms;
   for (int k = 0; k <= moves; ++k)
   {
@@ -89,7 +111,11 @@ int main(int argc, char* argv[])
     const int t = k % 20;
     const int s = t <= 10 ? t : 20 - t;
     const auto start = std::chrono::steady_clock::now();
-    filter->SetCenter(c0 + 3.0 * s * spacing, c1 + 2.0 * s * spacing, 0.0);
+    double center[3] = { origin[0], origin[1], origin[2] };
+    center[normal] = origin[normal] + (normal == 2 ? 0.0 : spacing);
+    center[axisU] = c0 + 3.0 * s * spacing;
+    center[axisV] = c1 + 2.0 * s * spacing;
+    filter->SetCenter(center);
     filter->Update();
     const auto end = std::chrono::steady_clock::now();
     if (k > 0)
@@ -98,7 +124,8 @@ int main(int argc, char* argv[])
     }
   }
   std::sort(ms.begin(), ms.end());
-  std::printf("%dx%d %s threads %d: median %.3f ms, min %.3f, max %.3f (%d moves)\n", n, n,
-    isFloat ? "float32" : "uint16", threads, ms[ms.size() / 2], ms.front(), ms.back(), moves);
+  std::printf("%dx%d %s %s threads %d: median %.3f ms, min %.3f, max %.3f (%d moves)\n", n, n,
+    orientation, isFloat ? "float32" : "uint16", threads, ms[ms.size() / 2], ms.front(), ms.back(),
+    moves);
   return EXIT_SUCCESS;
 }
