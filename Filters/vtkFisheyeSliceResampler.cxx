@@ -272,10 +272,12 @@ void LinearScalarRow(const vtkFisheyeSliceResampler& r, int row, const float* po
 #if FISHEYE_RESAMPLER_X86_SIMD
 //------------------------------------------------------------------------------
 // AVX2 version of LinearScalarColumns for float and the 8- and 16-bit integer types, 8 columns
-// per step, for StrideU == 1, NU >= 2, an output row of unit stride and input indices that fit in
-// 32 bits (LinearVectorRowFunction()). The samples i0 and i0 + 1 of a row (both inside the row)
-// are read as one 2 * sizeof(T)-byte load per column and row, element by element: on the
-// machines measured (AMD EPYC) that beats the AVX2 and AVX-512 gather instructions.
+// per step, for NU >= 2, an output row of unit stride and input indices that fit in 32 bits
+// (LinearVectorRowFunction()). With StrideU == 1 (XY and XZ slices) the samples i0 and i0 + 1 of
+// a row (both inside the row) are read as one 2 * sizeof(T)-byte load per column and row, element
+// by element: on the machines measured (AMD EPYC) that beats the AVX2 and AVX-512 gather
+// instructions; where 8 columns fall within one 9-sample window of a row, two vector loads and
+// permutes replace those. Other strides (YZ slices of a volume) load each sample on its own.
 
 // The sample pair (p[0], p[1]) as one integer.
 template <typename T>
@@ -386,7 +388,25 @@ __attribute__((target("avx2"))) inline void StoreSamples(T* out, __m256 v)
   }
 }
 
+// The samples at in + offset + k[0..7], one load each (u stride > 1: no pairs, no windows).
+__attribute__((target("avx2"))) inline __m256 LoadSamples(
+  const float* in, const int* k, vtkIdType offset)
+{
+  const float* p = in + offset;
+  return _mm256_setr_ps(p[k[0]], p[k[1]], p[k[2]], p[k[3]], p[k[4]], p[k[5]], p[k[6]], p[k[7]]);
+}
+
 template <typename T>
+__attribute__((target("avx2"))) inline __m256 LoadSamples(
+  const T* in, const int* k, vtkIdType offset)
+{
+  const T* p = in + offset;
+  return _mm256_cvtepi32_ps(
+    _mm256_setr_epi32(p[k[0]], p[k[1]], p[k[2]], p[k[3]], p[k[4]], p[k[5]], p[k[6]], p[k[7]]));
+}
+
+// UnitU: the row's samples are contiguous (StrideU == 1), else StrideU apart.
+template <typename T, bool UnitU>
 __attribute__((target("avx2"))) void LinearRowAVX2(
   const vtkFisheyeSliceResampler& r, int row, const float* positions)
 {
@@ -397,6 +417,7 @@ __attribute__((target("avx2"))) void LinearRowAVX2(
   const __m256 hiV = _mm256_set1_ps(g.HiV);
   const __m256i lastU = _mm256_set1_epi32(g.LastCellU);
   const __m256i lastV = _mm256_set1_epi32(g.LastCellV);
+  const __m256i strideU = _mm256_set1_epi32(static_cast<int>(g.StrideU));
   const __m256i strideV = _mm256_set1_epi32(static_cast<int>(g.StrideV));
   const __m256i seven = _mm256_set1_epi32(7);
   const int windowLast = g.NU - 9; // windows p[0..7] and p[1..8] inside the row
@@ -416,28 +437,40 @@ __attribute__((target("avx2"))) void LinearRowAVX2(
     const __m256i j0 = _mm256_min_epi32(_mm256_cvttps_epi32(y), lastV);
     const __m256 fx = _mm256_sub_ps(x, _mm256_cvtepi32_ps(i0));
     const __m256 fy = _mm256_sub_ps(y, _mm256_cvtepi32_ps(j0));
-    const __m256i index = _mm256_add_epi32(i0, _mm256_mullo_epi32(j0, strideV));
     __m256 v00, v10, v01, v11;
-    // Where the lens barely moves the pixels (most of the slice), the 8 columns read one row
-    // j0 and cells i0 within 8 of the first's: read windows of the two rows and permute.
-    const __m256i rel = _mm256_sub_epi32(i0, _mm256_broadcastd_epi32(_mm256_castsi256_si128(i0)));
-    const __m256i sameRow =
-      _mm256_cmpeq_epi32(j0, _mm256_broadcastd_epi32(_mm256_castsi256_si128(j0)));
-    const __m256i inWindow = _mm256_cmpeq_epi32(_mm256_min_epu32(rel, seven), rel);
-    const int base = _mm256_cvtsi256_si32(index);
-    if (_mm256_movemask_epi8(_mm256_and_si256(sameRow, inWindow)) == -1 &&
-      _mm256_cvtsi256_si32(i0) <= windowLast)
+    if constexpr (UnitU)
     {
-      const T* p = g.In + base;
-      v00 = WindowSamples(p, rel);
-      v10 = WindowSamples(p + 1, rel);
-      v01 = WindowSamples(p + g.SV, rel);
-      v11 = WindowSamples(p + g.SV + 1, rel);
+      const __m256i index = _mm256_add_epi32(i0, _mm256_mullo_epi32(j0, strideV));
+      // Where the lens barely moves the pixels (most of the slice), the 8 columns read one row
+      // pair j0 and cells i0 within 8 of the first's: read windows of the two rows, permute.
+      const __m256i rel = _mm256_sub_epi32(i0, _mm256_broadcastd_epi32(_mm256_castsi256_si128(i0)));
+      const __m256i sameRow =
+        _mm256_cmpeq_epi32(j0, _mm256_broadcastd_epi32(_mm256_castsi256_si128(j0)));
+      const __m256i inWindow = _mm256_cmpeq_epi32(_mm256_min_epu32(rel, seven), rel);
+      if (_mm256_movemask_epi8(_mm256_and_si256(sameRow, inWindow)) == -1 &&
+        _mm256_cvtsi256_si32(i0) <= windowLast)
+      {
+        const T* p = g.In + _mm256_cvtsi256_si32(index);
+        v00 = WindowSamples(p, rel);
+        v10 = WindowSamples(p + 1, rel);
+        v01 = WindowSamples(p + g.SV, rel);
+        v11 = WindowSamples(p + g.SV + 1, rel);
+      }
+      else
+      {
+        LoadPairs(g.In, index, v00, v10);
+        LoadPairs(g.In + g.SV, index, v01, v11);
+      }
     }
     else
     {
-      LoadPairs(g.In, index, v00, v10);
-      LoadPairs(g.In + g.SV, index, v01, v11);
+      alignas(32) int k[8];
+      _mm256_store_si256(reinterpret_cast<__m256i*>(k),
+        _mm256_add_epi32(_mm256_mullo_epi32(i0, strideU), _mm256_mullo_epi32(j0, strideV)));
+      v00 = LoadSamples(g.In, k, 0);
+      v10 = LoadSamples(g.In, k, g.SU);
+      v01 = LoadSamples(g.In, k, g.SV);
+      v11 = LoadSamples(g.In, k, g.SU + g.SV);
     }
     const __m256 v0 = _mm256_add_ps(v00, _mm256_mul_ps(fx, _mm256_sub_ps(v10, v00)));
     const __m256 v1 = _mm256_add_ps(v01, _mm256_mul_ps(fx, _mm256_sub_ps(v11, v01)));
@@ -458,13 +491,10 @@ vtkFisheyeSliceResampler::RowFunction LinearVectorRowFunction(
   {
     const long long last = static_cast<long long>(s.NumberOfU) * s.StrideU +
       static_cast<long long>(s.NumberOfV) * s.StrideV;
-    if (o.StrideU == 1 && s.StrideU == 1 && s.NumberOfU >= 2 && s.StrideV >= 0 &&
-      last < (1LL << 31))
+    if (o.StrideU == 1 && s.StrideU >= 1 && s.NumberOfU >= 2 && s.StrideV >= 0 &&
+      last < (1LL << 31) && vtkFisheyeSimd::GetLevel() >= vtkFisheyeSimd::AVX2)
     {
-      if (vtkFisheyeSimd::GetLevel() >= vtkFisheyeSimd::AVX2)
-      {
-        return &LinearRowAVX2<T>;
-      }
+      return s.StrideU == 1 ? &LinearRowAVX2<T, true> : &LinearRowAVX2<T, false>;
     }
   }
 #endif

@@ -1,8 +1,9 @@
 // The row kernels' vector versions (vtkFisheyeSimd) against their scalar versions, bit for bit:
-// vtkFisheyeSliceResampler (float and the 8- and 16-bit integer types, linear, widths that are and
-// are not multiples of the vector width, slices inside volumes, positions outside the slice and
-// NaN), vtkFisheyeDisplacementGrid positions for several lenses, and vtkFisheyeSliceFilter's
-// output. On a processor without AVX2 only the scalar versions exist and the test says so.
+// vtkFisheyeSliceResampler (float and the 8- and 16-bit integer types, linear, XY / XZ / YZ, widths
+// that are and are not multiples of the vector width, slices inside volumes, positions outside the
+// slice and NaN), vtkFisheyeDisplacementGrid positions for several lenses, and
+// vtkFisheyeSliceFilter's output. On a processor without AVX2 only the scalar versions exist and
+// the test says so.
 #include "FisheyeTestUtilities.h"
 
 #include "vtkFisheyeDisplacementGrid.h"
@@ -22,29 +23,37 @@ using namespace FisheyeTest;
 
 namespace
 {
-// Output of resampling `in` (a volume nx * ny * nz, slice k along z or j along y) at `positions`
-// with the current vtkFisheyeSimd level.
-vtkSmartPointer<vtkDataArray> Resample(
-  vtkDataArray* in, int nx, int ny, int nz, bool xz, int slice, const std::vector<float>& positions)
+enum Orientation
+{
+  XY,
+  XZ,
+  YZ
+};
+
+// The slice `slice` of orientation `o` of a volume nx * ny * nz (x fastest), read in place.
+vtkFisheyeSliceResampler::Slice MakeSlice(int nx, int ny, int nz, int o, int slice)
 {
   vtkFisheyeSliceResampler::Slice s;
-  s.StrideU = 1;
-  s.NumberOfU = nx;
-  if (xz)
-  {
-    s.Offset = static_cast<vtkIdType>(slice) * nx;
-    s.StrideV = static_cast<vtkIdType>(nx) * ny;
-    s.NumberOfV = nz;
-  }
-  else
-  {
-    s.Offset = static_cast<vtkIdType>(slice) * nx * ny;
-    s.StrideV = nx;
-    s.NumberOfV = ny;
-  }
+  const vtkIdType sy = nx;
+  const vtkIdType sz = static_cast<vtkIdType>(nx) * ny;
+  s.StrideU = o == YZ ? sy : 1;
+  s.StrideV = o == XY ? sy : sz;
+  s.NumberOfU = o == YZ ? ny : nx;
+  s.NumberOfV = o == XY ? ny : nz;
+  s.Offset = slice * (o == XY ? sz : (o == XZ ? sy : 1));
+  return s;
+}
+
+// Output of resampling slice `slice` of orientation `o` of `in` at `positions` with the current
+// vtkFisheyeSimd level.
+vtkSmartPointer<vtkDataArray> Resample(vtkDataArray* in, int nx, int ny, int nz, int orientation,
+  int slice, const std::vector<float>& positions)
+{
+  const vtkFisheyeSliceResampler::Slice s = MakeSlice(nx, ny, nz, orientation, slice);
   vtkFisheyeSliceResampler::Slice o = s;
   o.Offset = 0;
-  o.StrideV = nx;
+  o.StrideU = 1;
+  o.StrideV = s.NumberOfU;
   auto out = vtkSmartPointer<vtkDataArray>::Take(in->NewInstance());
   out->SetNumberOfTuples(static_cast<vtkIdType>(s.NumberOfU) * s.NumberOfV);
   std::memset(out->GetVoidPointer(0), 0, out->GetDataSize() * out->GetDataTypeSize());
@@ -70,14 +79,15 @@ void TestResampler(int level)
   const struct
   {
     int NX, NY, NZ;
-    bool XZ;
+    int Orientation;
     int Slice;
-  } cases[] = { { 64, 48, 1, false, 0 }, { 37, 23, 3, false, 2 }, { 2, 9, 1, false, 0 },
-    { 7, 5, 1, false, 0 }, { 41, 6, 19, true, 4 }, { 300, 200, 1, false, 0 } };
+  } cases[] = { { 64, 48, 1, XY, 0 }, { 37, 23, 3, XY, 2 }, { 2, 9, 1, XY, 0 }, { 7, 5, 1, XY, 0 },
+    { 41, 6, 19, XZ, 4 }, { 300, 200, 1, XY, 0 }, { 5, 45, 21, YZ, 3 }, { 3, 2, 7, YZ, 1 } };
   for (const auto& c : cases)
   {
-    const int nu = c.NX;
-    const int nv = c.XZ ? c.NZ : c.NY;
+    const vtkFisheyeSliceResampler::Slice slice = MakeSlice(c.NX, c.NY, c.NZ, c.Orientation, 0);
+    const int nu = slice.NumberOfU;
+    const int nv = slice.NumberOfV;
     // Positions: (0) mostly near the identity, some far outside, on the last row/column, NaN;
     // (1) smooth and close to the identity, as the lens away from its rings (the AVX2 kernel's
     // row-window path), up to the slice's edges.
@@ -143,13 +153,13 @@ void TestResampler(int level)
       for (int field = 0; field < 2; ++field)
       {
         vtkFisheyeSimd::SetMaximumLevel(vtkFisheyeSimd::SCALAR);
-        auto scalar = Resample(in, c.NX, c.NY, c.NZ, c.XZ, c.Slice, fields[field]);
+        auto scalar = Resample(in, c.NX, c.NY, c.NZ, c.Orientation, c.Slice, fields[field]);
         vtkFisheyeSimd::SetMaximumLevel(level);
-        auto vector = Resample(in, c.NX, c.NY, c.NZ, c.XZ, c.Slice, fields[field]);
+        auto vector = Resample(in, c.NX, c.NY, c.NZ, c.Orientation, c.Slice, fields[field]);
         std::ostringstream what;
         what << "resampler " << in->GetDataTypeAsString() << " " << c.NX << "x" << c.NY << "x"
-             << c.NZ << (c.XZ ? " XZ" : " XY") << " slice " << c.Slice
-             << (field ? " smooth" : " random")
+             << c.NZ << (c.Orientation == XY ? " XY" : (c.Orientation == XZ ? " XZ" : " YZ"))
+             << " slice " << c.Slice << (field ? " smooth" : " random")
              << " positions: " << vtkFisheyeSimd::GetLevelName(level) << " == scalar";
         Check(SameBits(scalar, vector), what.str());
       }
