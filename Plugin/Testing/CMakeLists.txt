@@ -109,9 +109,12 @@ set_tests_properties(Plugin.GUI.MainJobScene PROPERTIES
 #   pv.FisheyeLensOrthographicSliceView
 #                                  the same as FisheyeLensRenderView in the top pane of an
 #                                  Orthographic Slice View (a drag in the 3D pane is left alone)
+#   pv.FisheyeLensTrace            a key and a drag with Tools > Start Trace on: the trace's text
+#                                  sets Center, Radius and InnerRadius to the widget's values
 set(_fisheye_gui_tests
   FisheyeLensRenderView
   FisheyeLensOrthographicSliceView
+  FisheyeLensTrace
   FisheyeLensStateRoundTrip
   FisheyeLensPanel)
 set(_fisheye_gui_scripts)
