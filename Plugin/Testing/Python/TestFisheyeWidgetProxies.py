@@ -14,7 +14,8 @@
 import os
 import sys
 
-from paraview import servermanager
+from paraview import servermanager, simple
+from paraview.modules.vtkRemotingViews import vtkPVOrthographicSliceView
 from paraview.modules.vtkRemotingServerManager import (
     vtkSMParaViewPipelineController,
     vtkSMPropertyHelper,
@@ -102,5 +103,55 @@ ft.check(info("CenterInfo", 3) == new_center and info("RadiusInfo") == [420.0] a
           info("LensEnabledInfo")))
 ft.check((list(lens.Center), float(lens.Radius), float(lens.InnerRadius),
           int(lens.LensEnabled)) == applied, "the filter's applied values wait for Apply")
+
+# In an Orthographic Slice View the widget lives in the pane that looks along the slice normal
+# (vtkFisheyeLens3DWidgetRepresentation), and moves when the orientation changes; in a Render
+# View it is in the main renderer.
+osv = simple.CreateView("OrthographicSliceView")
+osv_view = osv.GetClientSideObject()
+panes = {0: ("XY", "front", 2), 1: ("YZ", "side", 0), 2: ("XZ", "top", 1)}
+SAGITTAL_VIEW_RENDERER = vtkPVOrthographicSliceView.SAGITTAL_VIEW_RENDERER
+
+
+def same(a, b):
+    return a is not None and b is not None and \
+        a.GetAddressAsString("vtkObject") == b.GetAddressAsString("vtkObject")
+
+
+pane_renderers = [osv_view.GetRenderer(SAGITTAL_VIEW_RENDERER + a) for a in range(3)]
+ft.check(all(r is not None for r in pane_renderers) and
+         len(set(r.GetAddressAsString("vtkObject") for r in pane_renderers)) == 3 and
+         not any(same(r, osv_view.GetRenderer()) for r in pane_renderers),
+         "the Orthographic Slice View has three pane renderers besides its main one")
+vtkSMPropertyHelper(osv.SMProxy, "Representations").Add(widget)
+osv.SMProxy.UpdateVTKObjects()
+lens_rep = client.GetRepresentation()
+for orientation in (2, 0, 1, 2):
+    name, pane, axis = panes[orientation]
+    vtkSMPropertyHelper(widget, "SliceOrientation").Set(0, orientation)
+    widget.UpdateVTKObjects()
+    renderer = lens_rep.GetRenderer()
+    ft.check(same(renderer, pane_renderers[axis]) and renderer.HasViewProp(lens_rep),
+             "%s lens in the %s pane of the Orthographic Slice View" % (name, pane))
+    ft.check(same(client.GetWidget().GetCurrentRenderer(), pane_renderers[axis]),
+             "%s lens widget takes its events from the %s pane" % (name, pane))
+    ft.check(not osv_view.GetRenderer().HasViewProp(lens_rep) and
+             sum(r.HasViewProp(lens_rep) for r in pane_renderers) == 1,
+             "%s lens drawn in that pane only" % name)
+vtkSMPropertyHelper(osv.SMProxy, "Representations").Remove(widget)
+osv.SMProxy.UpdateVTKObjects()
+ft.check(lens_rep.GetRenderer() is None and
+         not any(r.HasViewProp(lens_rep) for r in pane_renderers),
+         "removed from the Orthographic Slice View, the lens leaves its pane")
+
+render_view = simple.CreateView("RenderView")
+vtkSMPropertyHelper(render_view.SMProxy, "Representations").Add(widget)
+render_view.SMProxy.UpdateVTKObjects()
+vtkSMPropertyHelper(widget, "SliceOrientation").Set(0, 1)
+widget.UpdateVTKObjects()
+ft.check(same(lens_rep.GetRenderer(), render_view.GetClientSideObject().GetRenderer()),
+         "in a Render View the lens is in the main renderer, whatever the orientation")
+vtkSMPropertyHelper(render_view.SMProxy, "Representations").Remove(widget)
+render_view.SMProxy.UpdateVTKObjects()
 widget.UnRegister(None)
 ft.finish()
