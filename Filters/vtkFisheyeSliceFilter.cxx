@@ -55,6 +55,11 @@ bool IsEmptyExtent(const int e[6])
   return e[1] < e[0] || e[3] < e[2] || e[5] < e[4];
 }
 
+int MiddleSlice(int first, int last)
+{
+  return static_cast<int>(std::floor(0.5 * (static_cast<double>(first) + last)));
+}
+
 double DefaultRadius(const vtkFisheyeSliceFrame& frame)
 {
   return std::min(DefaultRadiusPixels * frame.GetPixelSize(),
@@ -222,6 +227,26 @@ void vtkFisheyeSliceFilter::ResetLensToInputDefaults()
 }
 
 //------------------------------------------------------------------------------
+bool vtkFisheyeSliceFilter::GetLensDefaults(int orientation, const int extent[6],
+  const double origin[3], const double spacing[3], int& sliceIndex, double center[3],
+  double& radius, double& innerRadius)
+{
+  if (IsEmptyExtent(extent))
+  {
+    return false;
+  }
+  const vtkFisheyeSliceFrame frame(orientation, extent, origin, spacing);
+  const int n = frame.GetNormalAxis();
+  sliceIndex = MiddleSlice(frame.GetFirstSlice(), frame.GetLastSlice());
+  double cu, cv;
+  frame.GetCenter(cu, cv);
+  frame.SliceToWorld(cu, cv, origin[n] + sliceIndex * spacing[n], center);
+  radius = DefaultRadius(frame);
+  innerRadius = radius * DefaultInnerRadiusRatio;
+  return true;
+}
+
+//------------------------------------------------------------------------------
 int vtkFisheyeSliceFilter::ClampedSliceIndex(const int wholeExtent[6], bool warn)
 {
   int uAxis, vAxis, nAxis;
@@ -230,7 +255,7 @@ int vtkFisheyeSliceFilter::ClampedSliceIndex(const int wholeExtent[6], bool warn
   const int last = wholeExtent[2 * nAxis + 1];
   if (!this->SliceIndexSet)
   {
-    return static_cast<int>(std::floor(0.5 * (static_cast<double>(first) + last)));
+    return MiddleSlice(first, last);
   }
   const int clamped = std::max(first, std::min(last, this->SliceIndex));
   if (warn && clamped != this->SliceIndex)

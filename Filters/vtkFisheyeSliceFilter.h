@@ -121,6 +121,18 @@ public:
    */
   void ResetLensToInputDefaults();
 
+  /**
+   * The input-derived defaults for a slice orientation of an image with this whole extent,
+   * origin and spacing: the middle slice index ((first + last) / 2 rounded down), the centre of
+   * that slice's bounds (world coordinates), R = min(80 px, 0.4 L) and Ri = R * 70 / 80 (px the
+   * smaller in-plane spacing, L the smaller in-plane side). What the filter uses until the
+   * properties are set; ParaView's panel takes them when Slice Orientation is edited. False
+   * (nothing written) for an empty extent.
+   */
+  static bool GetLensDefaults(int orientation, const int extent[6], const double origin[3],
+    const double spacing[3], int& sliceIndex, double center[3], double& radius,
+    double& innerRadius);
+
   ///@{
   /**
    * Interpolation of the warped samples. Default linear.

@@ -4,6 +4,7 @@
 #include "pqCoreUtilities.h"
 #include "pqView.h"
 #include "vtkCommand.h"
+#include "vtkFisheyeSliceFilter.h"
 #include "vtkPVDataInformation.h"
 #include "vtkSMPropertyGroup.h"
 #include "vtkSMPropertyHelper.h"
@@ -93,6 +94,16 @@ pqFisheyeLensPropertyWidget::pqFisheyeLensPropertyWidget(
 
   this->connect(ui.recenter, SIGNAL(clicked()), SLOT(recenterOnSlice()));
 
+  // An orientation edited in the panel brings that orientation's lens defaults.
+  if (vtkSMProperty* orientationProp = smproxy->GetProperty("SliceOrientation"))
+  {
+    this->LensOrientation = vtkSMUncheckedPropertyHelper(orientationProp).GetAsInt();
+    pqCoreUtilities::connect(orientationProp, vtkCommand::UncheckedPropertyModifiedEvent, this,
+      SLOT(followOrientationEdit()));
+    pqCoreUtilities::connect(
+      orientationProp, vtkCommand::ModifiedEvent, this, SLOT(orientationApplied()));
+  }
+
   // The slice plane follows the filter's SliceOrientation / SliceIndex (panel values too) and
   // the input's geometry once the filter has data.
   for (const char* name : { "SliceOrientation", "SliceIndex" })
@@ -152,6 +163,79 @@ void pqFisheyeLensPropertyWidget::setView(pqView* pview)
       position, vtkCommand::ModifiedEvent, this, SLOT(followViewSlicePosition()));
     this->placeWidget();
   }
+}
+
+//-----------------------------------------------------------------------------
+void pqFisheyeLensPropertyWidget::orientationApplied()
+{
+  if (vtkSMProxy* filter = this->proxy())
+  {
+    this->LensOrientation = vtkSMPropertyHelper(filter, "SliceOrientation").GetAsInt();
+    for (std::vector<double>& left : this->LeftLens)
+    {
+      left.clear();
+    }
+  }
+}
+
+//-----------------------------------------------------------------------------
+void pqFisheyeLensPropertyWidget::followOrientationEdit()
+{
+  vtkSMProxy* filter = this->proxy();
+  if (!filter)
+  {
+    return;
+  }
+  const int edited = vtkSMUncheckedPropertyHelper(filter, "SliceOrientation").GetAsInt();
+  if (edited == this->LensOrientation || edited < 0 || edited > 2)
+  {
+    return;
+  }
+  // A new applied value (Apply, undo, Python, a loaded state: the unchecked value follows the
+  // checked one before ModifiedEvent) brings its own lens values: keep them.
+  if (edited == vtkSMPropertyHelper(filter, "SliceOrientation").GetAsInt() &&
+    this->LeftLens[edited].empty())
+  {
+    this->LensOrientation = edited;
+    return;
+  }
+  // The lens values of the orientation left: SliceIndex, Center, Radius, InnerRadius.
+  if (this->LensOrientation >= 0 && this->LensOrientation <= 2)
+  {
+    std::vector<double>& left = this->LeftLens[this->LensOrientation];
+    left.assign(6, 0.0);
+    left[0] = vtkSMUncheckedPropertyHelper(filter, "SliceIndex").GetAsInt();
+    vtkSMUncheckedPropertyHelper(filter, "Center").Get(&left[1], 3);
+    left[4] = vtkSMUncheckedPropertyHelper(filter, "Radius").GetAsDouble();
+    left[5] = vtkSMUncheckedPropertyHelper(filter, "InnerRadius").GetAsDouble();
+  }
+  std::vector<double> lens = this->LeftLens[edited];
+  if (lens.empty())
+  {
+    double bounds[6], spacing[3], origin[3], center[3], radius, innerRadius;
+    int extent[6], sliceIndex;
+    if (!this->inputGeometry(bounds, spacing, extent))
+    {
+      return;
+    }
+    for (int i = 0; i < 3; ++i)
+    {
+      origin[i] = bounds[2 * i] - extent[2 * i] * spacing[i];
+    }
+    if (!vtkFisheyeSliceFilter::GetLensDefaults(
+          edited, extent, origin, spacing, sliceIndex, center, radius, innerRadius))
+    {
+      return;
+    }
+    lens = { static_cast<double>(sliceIndex), center[0], center[1], center[2], radius,
+      innerRadius };
+  }
+  vtkSMUncheckedPropertyHelper(filter, "SliceIndex").Set(static_cast<int>(lens[0]));
+  vtkSMUncheckedPropertyHelper(filter, "Center").Set(&lens[1], 3);
+  vtkSMUncheckedPropertyHelper(filter, "Radius").Set(lens[4]);
+  vtkSMUncheckedPropertyHelper(filter, "InnerRadius").Set(lens[5]);
+  this->LensOrientation = edited;
+  this->placeWidget();
 }
 
 //-----------------------------------------------------------------------------

@@ -20,6 +20,9 @@
  * slice position the user picks in the view (wheel, double click) moves SliceIndex to the
  * nearest slice, as an unapplied change of the panel (applied at once with auto-apply).
  *
+ * Editing Slice Orientation in the panel gives SliceIndex, Center, Radius and InnerRadius the new
+ * orientation's defaults (pending Apply, like the edit itself); editing it back restores them.
+ *
  * A filter proxy carrying the annotation "FisheyeLens.FollowCursor" (set by the "Fisheye Lens"
  * action) starts the widget in follow-cursor mode when the widget is created or placed (the
  * action updates the filter after setting it); the annotation is then removed.
@@ -32,6 +35,7 @@
 #include "vtkWeakPointer.h" // for ObservedSlicePosition
 
 #include <initializer_list>
+#include <vector>
 
 class QCheckBox;
 class QLabel;
@@ -81,6 +85,19 @@ protected Q_SLOTS:
    */
   void followViewSlicePosition();
 
+  /**
+   * A Slice Orientation edited in the panel (not yet applied): SliceIndex, Center, Radius and
+   * InnerRadius take the new orientation's defaults (vtkFisheyeSliceFilter::GetLensDefaults),
+   * as unapplied changes; editing it back to an orientation seen since the last Apply restores
+   * the lens values it had then.
+   */
+  void followOrientationEdit();
+
+  /**
+   * The applied Slice Orientation changed (Apply, undo, Python): remember it.
+   */
+  void orientationApplied();
+
 private:
   Q_DISABLE_COPY(pqFisheyeLensPropertyWidget)
 
@@ -95,6 +112,11 @@ private:
   vtkSMProperty* orthographicSlicePosition() const;
 
   QCheckBox* ShowLens = nullptr;
+  // The Slice Orientation the lens values in the panel belong to, and the (unapplied) lens
+  // values of the orientations left since the last Apply: SliceIndex, Center, Radius,
+  // InnerRadius (empty: none).
+  int LensOrientation = -1;
+  std::vector<double> LeftLens[3];
   // Observer of the observed view's SlicePosition property.
   vtkWeakPointer<vtkSMProperty> ObservedSlicePosition;
   unsigned long SlicePositionObserver = 0;

@@ -96,6 +96,28 @@ void TestDefaults()
   Check(oe[2] == -1 && oe[3] == -1 && oe[0] == 0 && oe[1] == 119 && oe[4] == 3 && oe[5] == 82,
     "default XZ output is the middle slice -1");
 
+  // The static defaults (what ParaView's panel takes on an orientation edit) are the filter's.
+  int defaultSlice = 0;
+  double defaultCenter[3] = { 0, 0, 0 }, defaultR = 0, defaultRi = 0;
+  Check(vtkFisheyeSliceFilter::GetLensDefaults(vtkFisheyeSliceFilter::SLICE_XZ, ext, origin,
+          spacing, defaultSlice, defaultCenter, defaultR, defaultRi),
+    "GetLensDefaults on a non-empty extent");
+  Check(defaultSlice == -1, "GetLensDefaults XZ slice -1");
+  CheckNear(defaultCenter[0], 5 + 0.5 * 119 * 0.5, 1e-12, "GetLensDefaults XZ centre x");
+  CheckNear(defaultCenter[1], -1 + -1 * 2.0, 1e-12, "GetLensDefaults XZ centre y (slice -1)");
+  CheckNear(defaultCenter[2], 2 + 0.5 * (3 + 82) * 0.25, 1e-12, "GetLensDefaults XZ centre z");
+  CheckNear(defaultR, f->GetRadiusDefault()[0], 0, "GetLensDefaults radius == RadiusDefault");
+  CheckNear(defaultRi, f->GetInnerRadiusDefault()[0], 0, "GetLensDefaults Ri == default");
+  Check(vtkFisheyeSliceFilter::GetLensDefaults(vtkFisheyeSliceFilter::SLICE_YZ, ext, origin,
+          spacing, defaultSlice, defaultCenter, defaultR, defaultRi) &&
+      defaultSlice == 59 && std::abs(defaultCenter[0] - (5 + 59 * 0.5)) < 1e-12 &&
+      std::abs(defaultR - std::min(80 * 0.25, 0.4 * 18.0)) < 1e-12,
+    "GetLensDefaults YZ: slice 59, x on it, R from the 18 x 19.75 slice");
+  const int empty[6] = { 0, -1, 0, 0, 0, 0 };
+  Check(!vtkFisheyeSliceFilter::GetLensDefaults(
+          0, empty, origin, spacing, defaultSlice, defaultCenter, defaultR, defaultRi),
+    "GetLensDefaults on an empty extent: false");
+
   // Defaults equal the explicit values they stand for.
   Lens lens;
   lens.Orientation = vtkFisheyeSliceFilter::SLICE_XZ;
