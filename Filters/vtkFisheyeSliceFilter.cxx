@@ -691,4 +691,14 @@ void vtkFisheyeSliceFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "InnerRadiusDefault: " << this->InnerRadiusDefault[0] << "\n";
   os << indent << "WarnedCellData: " << this->WarnedCellData << "\n";
   os << indent << "WarnedDirection: " << this->WarnedDirection << "\n";
+  if (this->SliceInVolume)
+  {
+    os << indent << "SliceInVolume: " << this->SliceInVolume->Entries.size()
+       << " output array(s) holding the input with slice " << this->SliceInVolume->WarpedSlice
+       << " warped\n";
+  }
+  else
+  {
+    os << indent << "SliceInVolume: (none)\n";
+  }
 }

@@ -16,6 +16,7 @@
 
 #include <cstdlib>
 #include <limits>
+#include <sstream>
 
 using namespace FisheyeTest;
 
@@ -603,6 +604,11 @@ void TestSliceInVolumeMode()
       name + " Slice in Volume leaves an array held downstream alone");
     CheckNear(SliceInVolumeError(image, filter->GetOutput(), lens, 2), 0.0, 0.0,
       name + " Slice in Volume with the previous array held downstream");
+    std::ostringstream printed;
+    filter->Print(printed);
+    Check(printed.str().find("SliceInVolume: 1 output array(s) holding the input with slice 2") !=
+        std::string::npos,
+      name + " PrintSelf reports what the Slice in Volume output holds");
   }
 }
 
