@@ -136,7 +136,9 @@ void PassThrough(vtkImageData* input, const int outExt[6], vtkImageData* output)
 } // namespace
 
 // What the output arrays of the Slice in Volume mode hold: a copy of the input (array Input at
-// modification time InputTime) on extent Extent, with slice WarpedSlice warped.
+// modification time InputTime) on extent Extent, with slice WarpedSlice warped. The addresses
+// only identify; an entry is trusted only for an output array this update reuses whose
+// modification time is still OutputTime (a new array at a freed one's address has another).
 struct vtkFisheyeSliceFilter::SliceInVolumeState
 {
   struct Entry
@@ -144,6 +146,7 @@ struct vtkFisheyeSliceFilter::SliceInVolumeState
     vtkDataArray* Input;
     vtkMTimeType InputTime;
     vtkDataArray* Output;
+    vtkMTimeType OutputTime;
   };
   std::vector<Entry> Entries;
   int Extent[6];
@@ -519,6 +522,7 @@ int vtkFisheyeSliceFilter::RequestData(
   const int numSlices = sliceInVolume ? 1 : outExt[2 * nAxis + 1] - firstSlice + 1;
   std::vector<vtkDataArray*> inArrays;
   std::vector<vtkSmartPointer<vtkDataArray>> outArrays;
+  std::vector<vtkMTimeType> reusedTimes; // a reused array's modification time, 0 if new
   for (int a = 0; a < inPD->GetNumberOfArrays(); ++a)
   {
     vtkDataArray* in = inPD->GetArray(a);
@@ -538,9 +542,11 @@ int vtkFisheyeSliceFilter::RequestData(
       out->GetNumberOfTuples() != outTuples)
     {
       out = vtkSmartPointer<vtkDataArray>::Take(in->NewInstance());
+      reusedTimes.push_back(0);
     }
     else
     {
+      reusedTimes.push_back(out->GetMTime());
       out->Modified();
     }
     out->SetName(in->GetName());
@@ -574,8 +580,10 @@ int vtkFisheyeSliceFilter::RequestData(
     {
       vtkDataArray* in = inArrays[a];
       vtkDataArray* out = outArrays[a];
-      const SliceInVolumeState::Entry* known = sameFrame ? lastSliceInVolume->Find(out) : nullptr;
-      if (known && known->Input == in && known->InputTime == in->GetMTime())
+      const SliceInVolumeState::Entry* known =
+        (sameFrame && reusedTimes[a] != 0) ? lastSliceInVolume->Find(out) : nullptr;
+      if (known && known->OutputTime == reusedTimes[a] && known->Input == in &&
+        known->InputTime == in->GetMTime())
       {
         if (lastSliceInVolume->WarpedSlice != sliceIndex)
         {
@@ -586,7 +594,7 @@ int vtkFisheyeSliceFilter::RequestData(
       {
         out->InsertTuples(0, outTuples, 0, in);
       }
-      sliceInVolumeState->Entries.push_back({ in, in->GetMTime(), out });
+      sliceInVolumeState->Entries.push_back({ in, in->GetMTime(), out, 0 });
     }
   }
 
@@ -653,6 +661,13 @@ int vtkFisheyeSliceFilter::RequestData(
       {
         outPD->SetActiveAttribute(index, attribute);
       }
+    }
+  }
+  if (sliceInVolumeState)
+  {
+    for (SliceInVolumeState::Entry& entry : sliceInVolumeState->Entries)
+    {
+      entry.OutputTime = entry.Output->GetMTime();
     }
   }
   this->SliceInVolume = std::move(sliceInVolumeState);

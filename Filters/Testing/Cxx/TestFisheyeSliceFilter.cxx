@@ -8,6 +8,7 @@
 #include "vtkFisheyeLensLandmarks.h"
 #include "vtkFisheyeSliceFilter.h"
 #include "vtkFisheyeSliceFrame.h"
+#include "vtkFloatArray.h"
 #include "vtkImageReslice.h"
 #include "vtkIntArray.h"
 #include "vtkPoints.h"
@@ -489,8 +490,13 @@ void TestVolumeModeAndPassThrough()
 
 // Slice in Volume output against its definition: the input everywhere but slice k, and slice k
 // equal to the Slice mode output for the same lens. Returns the max difference found.
-double SliceInVolumeError(vtkImageData* input, vtkImageData* output, Lens lens, int k)
+double SliceInVolumeError(
+  vtkImageData* input, vtkImageData* output, Lens lens, int k, const char* array = nullptr)
 {
+  if (array && !output->GetPointData()->GetArray(array))
+  {
+    return INFINITY;
+  }
   int ie[6], oe[6];
   input->GetExtent(ie);
   output->GetExtent(oe);
@@ -509,8 +515,9 @@ double SliceInVolumeError(vtkImageData* input, vtkImageData* output, Lens lens, 
       for (int x = ie[0]; x <= ie[1]; ++x)
       {
         const int ijk[3] = { x, y, z };
-        const double expected = ijk[n] == k ? Value(slice, x, y, z) : Value(input, x, y, z);
-        worst = std::max(worst, std::abs(Value(output, x, y, z) - expected));
+        const double expected =
+          ijk[n] == k ? Value(slice, x, y, z, 0, array) : Value(input, x, y, z, 0, array);
+        worst = std::max(worst, std::abs(Value(output, x, y, z, 0, array) - expected));
       }
   return worst;
 }
@@ -612,6 +619,67 @@ void TestSliceInVolumeMode()
   }
 }
 
+// Arrays that are not the active scalars: vtkImageData::PrepareForNewData() frees them before
+// each update, and their replacements may get the freed addresses; the copy must not be trusted
+// then (it once was: most of the volume was left unwritten).
+void TestSliceInVolumeOtherArrays()
+{
+  const int ext[6] = { 0, 47, 0, 35, 0, 11 };
+  const double origin[3] = { 0, 0, 0 };
+  const double spacing[3] = { 1, 1, 1 };
+  for (bool withScalars : { true, false })
+  {
+    auto image = MakeImage(ext, origin, spacing, VTK_UNSIGNED_SHORT, 1, Pattern);
+    vtkNew<vtkFloatArray> other;
+    other->SetName("other");
+    other->SetNumberOfTuples(image->GetNumberOfPoints());
+    for (vtkIdType t = 0; t < other->GetNumberOfTuples(); ++t)
+    {
+      other->SetValue(t, static_cast<float>((t * 7919) % 1000));
+    }
+    if (withScalars)
+    {
+      image->GetPointData()->AddArray(other);
+    }
+    else
+    {
+      image->GetPointData()->Initialize();
+      image->GetPointData()->AddArray(other); // the only array, not the active scalars
+    }
+    const std::string name = withScalars ? "second array" : "only array, not scalars";
+    Lens lens;
+    lens.Orientation = vtkFisheyeSliceFilter::SLICE_XY;
+    lens.Mode = vtkFisheyeSliceFilter::OUTPUT_SLICE_IN_VOLUME;
+    lens.Center[0] = 20;
+    lens.Center[1] = 18;
+    lens.Radius = 9;
+    lens.InnerRadius = 6;
+    vtkNew<vtkFisheyeSliceFilter> filter;
+    filter->SetInputData(image);
+    filter->SetOutputMode(lens.Mode);
+    filter->SetSliceOrientation(lens.Orientation);
+    filter->SetRadius(lens.Radius);
+    filter->SetInnerRadius(lens.InnerRadius);
+    int k = 5;
+    for (int step = 0; step < 6; ++step)
+    {
+      if (step % 2)
+      {
+        k = (k + 3) % 12; // a slice change
+      }
+      else
+      {
+        lens.Center[0] += 1.5; // a lens move
+      }
+      filter->SetSliceIndex(k);
+      filter->SetCenter(lens.Center);
+      filter->Update();
+      CheckNear(SliceInVolumeError(image, filter->GetOutput(), lens, k, "other"), 0.0, 0.0,
+        "Slice in Volume, " + name + ", update " + std::to_string(step));
+    }
+  }
+}
+
 void TestUpdateExtentAndUntouchedInput()
 {
   vtkNew<vtkRTAnalyticSource> source;
@@ -675,6 +743,7 @@ int main()
   TestTypesAndComponents();
   TestVolumeModeAndPassThrough();
   TestSliceInVolumeMode();
+  TestSliceInVolumeOtherArrays();
   TestUpdateExtentAndUntouchedInput();
   std::cout << Failures() << " failed checks" << std::endl;
   return Failures() == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
