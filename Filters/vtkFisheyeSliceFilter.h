@@ -19,7 +19,7 @@
  * - OutputMode: Slice (the one slice at SliceIndex, lying exactly on the input), Volume (every
  *   slice along the normal warped by the same 2D lens) or Slice in Volume (the input volume with
  *   only the slice at SliceIndex warped: what views that cut the data themselves, such as
- *   ParaView's Orthographic Slice View, need to show the lens; a lens move rewrites one slice);
+ *   ParaView's Orthographic Slice View, need to show the lens);
  * - LensEnabled: off passes the data through unchanged (shallowly whenever the input holds no
  *   more than the output).
  *
@@ -145,8 +145,10 @@ public:
   /**
    * Slice (default): the one slice at SliceIndex; Volume: every slice along the normal warped;
    * Slice in Volume: the input's extent with only the slice at SliceIndex warped and every other
-   * slice a copy of the input. In that mode the output owns a copy of the volume, made when the
-   * input or the slice changes; a lens move with the same slice rewrites that slice only.
+   * slice a copy of the input. In that mode the output owns a copy of the volume; a lens move
+   * rewrites only the lens slice of it (and a slice change restores the old one) when its arrays
+   * are held by nothing but the output, else (e.g. a ParaView representation holds them) the
+   * volume is copied again.
    */
   vtkSetClampMacro(OutputMode, int, OUTPUT_SLICE, OUTPUT_SLICE_IN_VOLUME);
   vtkGetMacro(OutputMode, int);
@@ -219,7 +221,7 @@ protected:
   bool WarnedCellData = false;
   bool WarnedDirection = false;
 
-  // Slice in Volume: what the output arrays hold, so that a lens move rewrites one slice.
+  // Slice in Volume: what the output arrays hold, so that a lens move can rewrite one slice.
   struct SliceInVolumeState;
   std::unique_ptr<SliceInVolumeState> SliceInVolume;
 

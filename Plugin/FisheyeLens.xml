@@ -205,8 +205,9 @@
           Slice in Volume: the input's extent with only the slice at Slice Index warped, every
           other slice as in the input; this is what the Orthographic Slice View shows the lens
           with (it cuts the data at its slice position itself, and a one-slice image has nothing
-          to cut). It keeps a copy of the volume, made when the input or the slice changes; a
-          lens move rewrites that slice only.
+          to cut). The output is a copy of the volume: a lens move rewrites only the lens slice of
+          that copy when nothing else holds it (pvpython, pipelines), but a view showing it
+          holds it, so in ParaView's views every lens move copies the volume again.
         </Documentation>
       </IntVectorProperty>
 
