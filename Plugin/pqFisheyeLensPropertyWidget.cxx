@@ -171,10 +171,6 @@ void pqFisheyeLensPropertyWidget::orientationApplied()
   if (vtkSMProxy* filter = this->proxy())
   {
     this->LensOrientation = vtkSMPropertyHelper(filter, "SliceOrientation").GetAsInt();
-    for (std::vector<double>& left : this->LeftLens)
-    {
-      left.clear();
-    }
   }
 }
 
@@ -191,49 +187,39 @@ void pqFisheyeLensPropertyWidget::followOrientationEdit()
   {
     return;
   }
-  // A new applied value (Apply, undo, Python, a loaded state: the unchecked value follows the
-  // checked one before ModifiedEvent) brings its own lens values: keep them.
-  if (edited == vtkSMPropertyHelper(filter, "SliceOrientation").GetAsInt() &&
-    this->LeftLens[edited].empty())
+  const char* lensProperties[] = { "SliceIndex", "Center", "Radius", "InnerRadius" };
+  if (edited == vtkSMPropertyHelper(filter, "SliceOrientation").GetAsInt())
   {
+    // The applied orientation (edited back, Reset, or an applied change from Apply, undo,
+    // Python or a state: the unchecked value follows the checked one before ModifiedEvent):
+    // the lens is the applied one.
+    for (const char* name : lensProperties)
+    {
+      filter->GetProperty(name)->ClearUncheckedElements();
+    }
     this->LensOrientation = edited;
+    this->placeWidget();
     return;
   }
-  // The lens values of the orientation left: SliceIndex, Center, Radius, InnerRadius.
-  if (this->LensOrientation >= 0 && this->LensOrientation <= 2)
+  double bounds[6], spacing[3], origin[3], center[3], radius, innerRadius;
+  int extent[6], sliceIndex;
+  if (!this->inputGeometry(bounds, spacing, extent))
   {
-    std::vector<double>& left = this->LeftLens[this->LensOrientation];
-    left.assign(6, 0.0);
-    left[0] = vtkSMUncheckedPropertyHelper(filter, "SliceIndex").GetAsInt();
-    vtkSMUncheckedPropertyHelper(filter, "Center").Get(&left[1], 3);
-    left[4] = vtkSMUncheckedPropertyHelper(filter, "Radius").GetAsDouble();
-    left[5] = vtkSMUncheckedPropertyHelper(filter, "InnerRadius").GetAsDouble();
+    return;
   }
-  std::vector<double> lens = this->LeftLens[edited];
-  if (lens.empty())
+  for (int i = 0; i < 3; ++i)
   {
-    double bounds[6], spacing[3], origin[3], center[3], radius, innerRadius;
-    int extent[6], sliceIndex;
-    if (!this->inputGeometry(bounds, spacing, extent))
-    {
-      return;
-    }
-    for (int i = 0; i < 3; ++i)
-    {
-      origin[i] = bounds[2 * i] - extent[2 * i] * spacing[i];
-    }
-    if (!vtkFisheyeSliceFilter::GetLensDefaults(
-          edited, extent, origin, spacing, sliceIndex, center, radius, innerRadius))
-    {
-      return;
-    }
-    lens = { static_cast<double>(sliceIndex), center[0], center[1], center[2], radius,
-      innerRadius };
+    origin[i] = bounds[2 * i] - extent[2 * i] * spacing[i];
   }
-  vtkSMUncheckedPropertyHelper(filter, "SliceIndex").Set(static_cast<int>(lens[0]));
-  vtkSMUncheckedPropertyHelper(filter, "Center").Set(&lens[1], 3);
-  vtkSMUncheckedPropertyHelper(filter, "Radius").Set(lens[4]);
-  vtkSMUncheckedPropertyHelper(filter, "InnerRadius").Set(lens[5]);
+  if (!vtkFisheyeSliceFilter::GetLensDefaults(
+        edited, extent, origin, spacing, sliceIndex, center, radius, innerRadius))
+  {
+    return;
+  }
+  vtkSMUncheckedPropertyHelper(filter, "SliceIndex").Set(sliceIndex);
+  vtkSMUncheckedPropertyHelper(filter, "Center").Set(center, 3);
+  vtkSMUncheckedPropertyHelper(filter, "Radius").Set(radius);
+  vtkSMUncheckedPropertyHelper(filter, "InnerRadius").Set(innerRadius);
   this->LensOrientation = edited;
   this->placeWidget();
 }

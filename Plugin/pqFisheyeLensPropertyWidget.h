@@ -21,7 +21,8 @@
  * nearest slice, as an unapplied change of the panel (applied at once with auto-apply).
  *
  * Editing Slice Orientation in the panel gives SliceIndex, Center, Radius and InnerRadius the new
- * orientation's defaults (pending Apply, like the edit itself); editing it back restores them.
+ * orientation's defaults (pending Apply, like the edit itself); editing it back gives the applied
+ * lens again.
  *
  * A filter proxy carrying the annotation "FisheyeLens.FollowCursor" (set by the "Fisheye Lens"
  * action) starts the widget in follow-cursor mode when the widget is created or placed (the
@@ -35,7 +36,6 @@
 #include "vtkWeakPointer.h" // for ObservedSlicePosition
 
 #include <initializer_list>
-#include <vector>
 
 class QCheckBox;
 class QLabel;
@@ -88,8 +88,8 @@ protected Q_SLOTS:
   /**
    * A Slice Orientation edited in the panel (not yet applied): SliceIndex, Center, Radius and
    * InnerRadius take the new orientation's defaults (vtkFisheyeSliceFilter::GetLensDefaults),
-   * as unapplied changes; editing it back to an orientation seen since the last Apply restores
-   * the lens values it had then.
+   * as unapplied changes; back at the applied orientation (edited back, Reset, or an applied
+   * change) the lens values are the applied ones.
    */
   void followOrientationEdit();
 
@@ -112,11 +112,8 @@ private:
   vtkSMProperty* orthographicSlicePosition() const;
 
   QCheckBox* ShowLens = nullptr;
-  // The Slice Orientation the lens values in the panel belong to, and the (unapplied) lens
-  // values of the orientations left since the last Apply: SliceIndex, Center, Radius,
-  // InnerRadius (empty: none).
+  // The Slice Orientation the lens values in the panel belong to.
   int LensOrientation = -1;
-  std::vector<double> LeftLens[3];
   // Observer of the observed view's SlicePosition property.
   vtkWeakPointer<vtkSMProperty> ObservedSlicePosition;
   unsigned long SlicePositionObserver = 0;
