@@ -15,10 +15,18 @@ vtkFisheyeLens3DWidgetRepresentation::vtkFisheyeLens3DWidgetRepresentation() = d
 //------------------------------------------------------------------------------
 vtkFisheyeLens3DWidgetRepresentation::~vtkFisheyeLens3DWidgetRepresentation()
 {
-  if (this->Representation && this->LensObserverTag)
+  this->StopObservingLens();
+}
+
+//------------------------------------------------------------------------------
+void vtkFisheyeLens3DWidgetRepresentation::StopObservingLens()
+{
+  if (this->ObservedLens && this->LensObserverTag)
   {
-    this->Representation->RemoveObserver(this->LensObserverTag);
+    this->ObservedLens->RemoveObserver(this->LensObserverTag);
   }
+  this->ObservedLens = nullptr;
+  this->LensObserverTag = 0;
 }
 
 //------------------------------------------------------------------------------
@@ -42,10 +50,15 @@ bool vtkFisheyeLens3DWidgetRepresentation::AddToView(vtkView* view)
   {
     return false;
   }
-  if (this->Representation && !this->LensObserverTag)
+  if (this->Representation != this->ObservedLens)
   {
-    this->LensObserverTag = this->Representation->AddObserver(
-      vtkCommand::ModifiedEvent, this, &vtkFisheyeLens3DWidgetRepresentation::OnLensModified);
+    this->StopObservingLens();
+    if (this->Representation)
+    {
+      this->ObservedLens = this->Representation;
+      this->LensObserverTag = this->Representation->AddObserver(
+        vtkCommand::ModifiedEvent, this, &vtkFisheyeLens3DWidgetRepresentation::OnLensModified);
+    }
   }
   this->PaneOrientation = -1;
   this->PlaceInPane();
@@ -55,13 +68,13 @@ bool vtkFisheyeLens3DWidgetRepresentation::AddToView(vtkView* view)
 //------------------------------------------------------------------------------
 bool vtkFisheyeLens3DWidgetRepresentation::RemoveFromView(vtkView* view)
 {
-  if (this->Representation && this->LensObserverTag)
+  if (!this->Superclass::RemoveFromView(view))
   {
-    this->Representation->RemoveObserver(this->LensObserverTag);
-    this->LensObserverTag = 0;
+    return false;
   }
+  this->StopObservingLens();
   this->PaneOrientation = -1;
-  return this->Superclass::RemoveFromView(view);
+  return true;
 }
 
 //------------------------------------------------------------------------------
@@ -115,5 +128,6 @@ void vtkFisheyeLens3DWidgetRepresentation::PrintSelf(ostream& os, vtkIndent inde
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "PaneOrientation: " << this->PaneOrientation << "\n";
+  os << indent << "ObservedLens: " << this->ObservedLens.GetPointer() << "\n";
   os << indent << "LensObserverTag: " << this->LensObserverTag << "\n";
 }

@@ -17,8 +17,10 @@
 
 #include "FisheyeLensRemotingModule.h" // for export macro
 #include "vtk3DWidgetRepresentation.h"
+#include "vtkWeakPointer.h" // for ObservedLens
 
 class vtkRenderer;
+class vtkWidgetRepresentation;
 
 class FISHEYELENSREMOTING_EXPORT vtkFisheyeLens3DWidgetRepresentation
   : public vtk3DWidgetRepresentation
@@ -50,9 +52,12 @@ protected:
   // Moves the widget and its representation to the renderer they belong in for this view.
   void PlaceInPane();
   void OnLensModified();
+  void StopObservingLens();
 
   // The orientation whose pane the widget is in (-1: not in a pane).
   int PaneOrientation = -1;
+  // The representation observed for SliceOrientation changes, and the observer's tag.
+  vtkWeakPointer<vtkWidgetRepresentation> ObservedLens;
   unsigned long LensObserverTag = 0;
 
 private:
