@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <condition_variable>
+#include <exception>
 #include <mutex>
 #include <system_error>
 #include <thread>
@@ -61,11 +62,20 @@ public:
     }
     this->Wake.notify_all();
     this->Blocks();
-    // Close the job to workers that have not joined it yet, then wait for those that have.
-    std::unique_lock<std::mutex> lock(this->Mutex);
-    this->Seats = 0;
-    this->Done.wait(lock, [this] { return this->Busy == 0; });
-    this->Fn = nullptr;
+    // Close the job to workers that have not joined it yet, then wait for those that have;
+    // only then rethrow what a block threw (the workers use `fn` until they are done).
+    std::exception_ptr error;
+    {
+      std::unique_lock<std::mutex> lock(this->Mutex);
+      this->Seats = 0;
+      this->Done.wait(lock, [this] { return this->Busy == 0; });
+      this->Fn = nullptr;
+      std::swap(error, this->Error);
+    }
+    if (error)
+    {
+      std::rethrow_exception(error);
+    }
   }
 
 private:
@@ -78,7 +88,21 @@ private:
       {
         return;
       }
-      (*this->Fn)(b, std::min(this->End, b + this->Block));
+      try
+      {
+        (*this->Fn)(b, std::min(this->End, b + this->Block));
+      }
+      catch (...)
+      {
+        // Keep the first exception for the caller and hand out no more blocks.
+        std::lock_guard<std::mutex> lock(this->Mutex);
+        if (!this->Error)
+        {
+          this->Error = std::current_exception();
+        }
+        this->Next.store(this->End, std::memory_order_relaxed);
+        return;
+      }
     }
   }
 
@@ -123,6 +147,7 @@ private:
   std::atomic<vtkIdType> Next{ 0 };
   int Seats = 0;
   int Busy = 0;
+  std::exception_ptr Error;
   unsigned long long Generation = 0;
   bool Stop = false;
 };
@@ -165,8 +190,20 @@ void vtkFisheyeParallel::For(vtkIdType begin, vtkIdType end, int threads, vtkIdT
   }
   // About 8 blocks per thread: small enough to even out threads that start late.
   const vtkIdType block = std::max(minChunk, (n + 8 * count - 1) / (8 * count));
-  InsideFor = true;
+  // Leave the pool to the next caller even when a block throws.
+  struct Session
+  {
+    Pool& Owner;
+    Session(Pool& owner)
+      : Owner(owner)
+    {
+      InsideFor = true;
+    }
+    ~Session()
+    {
+      InsideFor = false;
+      this->Owner.Release();
+    }
+  } session(pool);
   pool.Run(begin, end, block, count - 1, fn);
-  InsideFor = false;
-  pool.Release();
 }

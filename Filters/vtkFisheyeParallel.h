@@ -12,7 +12,8 @@
  * thread that the system runs late (another process on the machine, the GUI's render thread)
  * takes fewer blocks instead of holding up the call; a worker that wakes after the blocks are
  * gone does nothing. Small ranges run inline, and so does a For() called from inside fn or
- * while another thread's For() has the pool.
+ * while another thread's For() has the pool. If fn throws, no further blocks are started and
+ * For() rethrows the first exception on the calling thread once every thread has left fn.
  */
 
 #ifndef vtkFisheyeParallel_h

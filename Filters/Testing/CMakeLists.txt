@@ -5,7 +5,8 @@ set(fisheye_filter_tests
   TestFisheyeSliceFilter
   TestFisheyeBadInput
   TestFisheyeDataBaseline
-  TestFisheyeSimd)
+  TestFisheyeSimd
+  TestFisheyeParallel)
 
 set(TestFisheyeDataBaseline_ARGS
   "${CMAKE_CURRENT_SOURCE_DIR}/Data/Baseline/TestFisheyeDataBaseline.vti"
