@@ -38,12 +38,6 @@ int vtkFisheyeLens3DWidgetRepresentation::GetPaneRendererType(int sliceOrientati
 }
 
 //------------------------------------------------------------------------------
-vtkRenderer* vtkFisheyeLens3DWidgetRepresentation::GetLensRenderer()
-{
-  return (this->View && this->Representation) ? this->Representation->GetRenderer() : nullptr;
-}
-
-//------------------------------------------------------------------------------
 bool vtkFisheyeLens3DWidgetRepresentation::AddToView(vtkView* view)
 {
   if (!this->Superclass::AddToView(view))

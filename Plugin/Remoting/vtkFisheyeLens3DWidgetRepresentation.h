@@ -31,12 +31,6 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   /**
-   * The renderer the lens widget is in: the view's main renderer, the matching pane of an
-   * Orthographic Slice View, or nullptr when not in a view.
-   */
-  vtkRenderer* GetLensRenderer();
-
-  /**
    * The Orthographic Slice View renderer type (vtkPVOrthographicSliceView::SAGITTAL_VIEW_RENDERER
    * and the two after it) for a vtkFisheyeSliceFilter slice orientation (0 XY, 1 YZ, 2 XZ).
    */
