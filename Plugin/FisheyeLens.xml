@@ -1,8 +1,10 @@
 <ServerManagerConfiguration>
   <ProxyGroup name="filters">
-    <SourceProxy name="FisheyeSliceFilter"
-                 class="vtkFisheyeSliceFilter"
-                 label="Fisheye Slice Filter">
+    <!-- vtkSMFisheyeSliceFilterProxy (Plugin/Remoting): a new Slice Orientation brings its lens
+         defaults in pvpython too. -->
+    <FisheyeSliceFilterProxy name="FisheyeSliceFilter"
+                             class="vtkFisheyeSliceFilter"
+                             label="Fisheye Slice Filter">
       <Documentation
         short_help="Fish-eye lens on a slice of an image: magnifies a feature in place."
         long_help="Magnifies a disc of an axis-aligned image slice in place while keeping its context (thin-plate-spline fish-eye lens).">
@@ -251,7 +253,7 @@
       <Hints>
         <ShowInMenu category="Fisheye Lens" />
       </Hints>
-    </SourceProxy>
+    </FisheyeSliceFilterProxy>
   </ProxyGroup>
   <!-- The interactive lens: the representation (drawing, picking), the widget (events) and the
        ParaView widget representation that pairs them; pqFisheyeLensPropertyWidget creates it for

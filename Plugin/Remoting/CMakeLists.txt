@@ -1,4 +1,9 @@
-# ParaView's view side of the lens widget (server-manager class of the widget's representation
-# proxy): which renderer of a ParaView view the widget lives in.
+# ParaView's server-manager side of the plugin (client-server wrapped, shipped in the plugin):
+# which renderer of a ParaView view the lens widget lives in, and FisheyeSliceFilter's proxy,
+# which gives the lens a new slice orientation's defaults (with the information it gathers on
+# the data server).
 vtk_module_add_module(FisheyeLens::Remoting
-  CLASSES vtkFisheyeLens3DWidgetRepresentation)
+  CLASSES
+    vtkFisheyeLens3DWidgetRepresentation
+    vtkPVFisheyeLensDefaultsInformation
+    vtkSMFisheyeSliceFilterProxy)

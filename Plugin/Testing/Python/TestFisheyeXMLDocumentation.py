@@ -55,8 +55,9 @@ def documentation_text(element):
 
 xml_path = sys.argv[1]
 root = ET.parse(xml_path).getroot()
-proxies = root.findall(".//SourceProxy")
-check(len(proxies) >= 1, "%s defines %d SourceProxy" % (xml_path, len(proxies)))
+# FisheyeSliceFilter's element names its server-manager class (vtkSMFisheyeSliceFilterProxy).
+proxies = root.findall(".//SourceProxy") + root.findall(".//FisheyeSliceFilterProxy")
+check(len(proxies) >= 1, "%s defines %d source proxies" % (xml_path, len(proxies)))
 lens = [p for p in proxies if p.get("name") == "FisheyeSliceFilter"]
 check(len(lens) == 1, "exactly one proxy named FisheyeSliceFilter")
 

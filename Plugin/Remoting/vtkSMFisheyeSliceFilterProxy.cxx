@@ -1,0 +1,191 @@
+#include "vtkSMFisheyeSliceFilterProxy.h"
+
+#include "vtkCommand.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPVFisheyeLensDefaultsInformation.h"
+#include "vtkSMProperty.h"
+#include "vtkSMPropertyHelper.h"
+#include "vtkSMSessionProxyManager.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+vtkStandardNewMacro(vtkSMFisheyeSliceFilterProxy);
+
+namespace
+{
+const char* const OrientationProperty = "SliceOrientation";
+
+// In-plane axes (u, v) of a slice orientation (XY: x, y; YZ: y, z; XZ: x, z).
+void InPlaneAxes(int orientation, int& u, int& v)
+{
+  u = orientation == 1 ? 1 : 0;
+  v = orientation == 0 ? 1 : 2;
+}
+
+// Equal up to the rounding a value may pick up on its way (relative to a length of the data).
+bool SameLength(double a, double b, double scale)
+{
+  return std::abs(a - b) <= 1e-9 * std::max({ std::abs(a), std::abs(b), std::abs(scale) });
+}
+}
+
+//------------------------------------------------------------------------------
+vtkSMFisheyeSliceFilterProxy::vtkSMFisheyeSliceFilterProxy()
+{
+  this->PushObserverTag = this->AddObserver(
+    vtkCommand::UpdatePropertyEvent, this, &vtkSMFisheyeSliceFilterProxy::OnPropertyPushed);
+}
+
+//------------------------------------------------------------------------------
+vtkSMFisheyeSliceFilterProxy::~vtkSMFisheyeSliceFilterProxy()
+{
+  this->RemoveObserver(this->PushObserverTag);
+}
+
+//------------------------------------------------------------------------------
+int vtkSMFisheyeSliceFilterProxy::GetSliceOrientationValue()
+{
+  vtkSMProperty* prop = this->GetProperty(OrientationProperty);
+  if (!prop)
+  {
+    return -1;
+  }
+  vtkSMPropertyHelper helper(prop);
+  return helper.GetNumberOfElements() == 1 ? helper.GetAsInt() : -1;
+}
+
+//------------------------------------------------------------------------------
+bool vtkSMFisheyeSliceFilterProxy::HasInput()
+{
+  vtkSMProperty* prop = this->GetProperty("Input");
+  return prop && vtkSMPropertyHelper(prop).GetAsProxy() != nullptr;
+}
+
+//------------------------------------------------------------------------------
+void vtkSMFisheyeSliceFilterProxy::OnPropertyPushed(vtkObject*, unsigned long, void* name)
+{
+  if (name && std::strcmp(static_cast<const char*>(name), OrientationProperty) == 0)
+  {
+    this->LensOrientation = this->GetSliceOrientationValue();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkSMFisheyeSliceFilterProxy::UpdateVTKObjects()
+{
+  bool followed = false;
+  if (!this->InFollowOrientation && this->ObjectsCreated && this->LensInitialized &&
+    this->LensOrientation >= 0)
+  {
+    const int orientation = this->GetSliceOrientationValue();
+    vtkSMSessionProxyManager* pxm = this->GetSessionProxyManager();
+    if (orientation >= 0 && orientation != this->LensOrientation &&
+      !(pxm && pxm->GetInLoadXMLState()))
+    {
+      this->InFollowOrientation = true;
+      followed = this->FollowOrientation(this->LensOrientation, orientation);
+      this->InFollowOrientation = false;
+    }
+  }
+  this->Superclass::UpdateVTKObjects();
+  if (followed && this->HasInput())
+  {
+    // The information properties (and so the domains) of the new orientation.
+    this->UpdatePipelineInformation();
+  }
+}
+
+//------------------------------------------------------------------------------
+bool vtkSMFisheyeSliceFilterProxy::FollowOrientation(int from, int to)
+{
+  // The defaults are those of the input this push connects.
+  this->UpdateProperty("Input");
+  if (!this->HasInput())
+  {
+    return false;
+  }
+  vtkNew<vtkPVFisheyeLensDefaultsInformation> info;
+  this->GatherInformation(info);
+  int fromIndex, toIndex, fromRange[2];
+  double fromCenter[3], toCenter[3], fromRadius, toRadius, fromInner, toInner;
+  if (!info->GetDefaults(from, fromIndex, fromCenter, fromRadius, fromInner) ||
+    !info->GetSliceIndexRange(from, fromRange) ||
+    !info->GetDefaults(to, toIndex, toCenter, toRadius, toInner))
+  {
+    return false;
+  }
+
+  vtkSMPropertyHelper sliceIndex(this, "SliceIndex");
+  const int index = sliceIndex.GetAsInt();
+  // The middle slice as the filter has it (floor) or as the IntRangeDomain gave it.
+  if (index == fromIndex || index == (fromRange[0] + fromRange[1]) / 2)
+  {
+    sliceIndex.Set(toIndex);
+  }
+
+  vtkSMPropertyHelper center(this, "Center");
+  if (center.GetNumberOfElements() == 3)
+  {
+    double value[3];
+    center.Get(value, 3);
+    int u, v;
+    InPlaneAxes(from, u, v);
+    if (SameLength(value[u], fromCenter[u], fromRadius) &&
+      SameLength(value[v], fromCenter[v], fromRadius))
+    {
+      center.Set(toCenter, 3);
+    }
+  }
+
+  vtkSMPropertyHelper radius(this, "Radius");
+  if (SameLength(radius.GetAsDouble(), fromRadius, fromRadius))
+  {
+    radius.Set(toRadius);
+  }
+  vtkSMPropertyHelper innerRadius(this, "InnerRadius");
+  if (SameLength(innerRadius.GetAsDouble(), fromInner, fromRadius))
+  {
+    innerRadius.Set(toInner);
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkSMFisheyeSliceFilterProxy::UpdatePipelineInformation()
+{
+  this->Superclass::UpdatePipelineInformation();
+  if (this->ObjectsCreated && this->HasInput())
+  {
+    this->LensInitialized = true;
+  }
+}
+
+//------------------------------------------------------------------------------
+int vtkSMFisheyeSliceFilterProxy::LoadXMLState(vtkPVXMLElement* element, vtkSMProxyLocator* locator)
+{
+  const int status = this->Superclass::LoadXMLState(element, locator);
+  this->LensOrientation = this->GetSliceOrientationValue();
+  this->LensInitialized = true;
+  return status;
+}
+
+//------------------------------------------------------------------------------
+void vtkSMFisheyeSliceFilterProxy::LoadState(const vtkSMMessage* msg, vtkSMProxyLocator* locator)
+{
+  this->Superclass::LoadState(msg, locator);
+  this->LensOrientation = this->GetSliceOrientationValue();
+  this->LensInitialized = true;
+}
+
+//------------------------------------------------------------------------------
+void vtkSMFisheyeSliceFilterProxy::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "LensOrientation: " << this->LensOrientation << "\n";
+  os << indent << "LensInitialized: " << this->LensInitialized << "\n";
+  os << indent << "InFollowOrientation: " << this->InFollowOrientation << "\n";
+  os << indent << "PushObserverTag: " << this->PushObserverTag << "\n";
+}
