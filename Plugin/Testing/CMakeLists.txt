@@ -3,6 +3,7 @@
 #
 #   Plugin.Phantom.Small / Plugin.Phantom.Full   fixtures: write phantoms into the build tree
 #   Plugin.Python.Defaults                        defaults, output geometry, LensEnabled 0, input kept
+#   Plugin.Python.OrientationDefaults             a new SliceOrientation brings its lens defaults
 #   Plugin.Python.PoreMagnification.Small|Full    pore area factor vs an independent numpy TPS
 #   Plugin.Python.Rendering                       view vs Data/Baseline/TestFisheyeRendering.png
 #   Plugin.Python.WidgetProxies                   lens widget proxies, Lens group, widget -> filter
@@ -45,6 +46,12 @@ endfunction ()
 
 fisheye_add_pvpython_test(Defaults FisheyePhantomSmall
   "${_fisheye_py}/TestFisheyeDefaults.py" "${_fisheye_plugin}" "${_fisheye_small}"
+  "${_fisheye_temp}")
+
+# A new SliceOrientation of an existing filter brings its lens defaults unless the script set
+# them (vtkSMFisheyeSliceFilterProxy); keyword arguments and states keep their values.
+fisheye_add_pvpython_test(OrientationDefaults FisheyePhantomSmall
+  "${_fisheye_py}/TestFisheyeOrientationDefaults.py" "${_fisheye_plugin}" "${_fisheye_small}"
   "${_fisheye_temp}")
 
 fisheye_add_pvpython_test(PoreMagnification.Small FisheyePhantomSmall
