@@ -91,6 +91,11 @@ void vtkSMFisheyeSliceFilterProxy::UpdateVTKObjects()
     }
   }
   this->Superclass::UpdateVTKObjects();
+  if (this->ObjectsCreated && this->LensOrientation < 0)
+  {
+    // The first push (or none, where the XML default is the filter's): the values as given.
+    this->LensOrientation = this->GetSliceOrientationValue();
+  }
   if (followed && this->HasInput())
   {
     // The information properties (and so the domains) of the new orientation.
@@ -176,8 +181,21 @@ int vtkSMFisheyeSliceFilterProxy::LoadXMLState(vtkPVXMLElement* element, vtkSMPr
 void vtkSMFisheyeSliceFilterProxy::LoadState(const vtkSMMessage* msg, vtkSMProxyLocator* locator)
 {
   this->Superclass::LoadState(msg, locator);
-  this->LensOrientation = this->GetSliceOrientationValue();
-  this->LensInitialized = true;
+  if (!this->InPropertyInformationUpdate)
+  {
+    this->LensOrientation = this->GetSliceOrientationValue();
+    this->LensInitialized = true;
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkSMFisheyeSliceFilterProxy::UpdatePropertyInformationInternal(vtkSMProperty* prop)
+{
+  // The information properties pulled from the server come in through LoadState(): no state.
+  const bool wasUpdating = this->InPropertyInformationUpdate;
+  this->InPropertyInformationUpdate = true;
+  this->Superclass::UpdatePropertyInformationInternal(prop);
+  this->InPropertyInformationUpdate = wasUpdating;
 }
 
 //------------------------------------------------------------------------------
@@ -187,5 +205,6 @@ void vtkSMFisheyeSliceFilterProxy::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LensOrientation: " << this->LensOrientation << "\n";
   os << indent << "LensInitialized: " << this->LensInitialized << "\n";
   os << indent << "InFollowOrientation: " << this->InFollowOrientation << "\n";
+  os << indent << "InPropertyInformationUpdate: " << this->InPropertyInformationUpdate << "\n";
   os << indent << "PushObserverTag: " << this->PushObserverTag << "\n";
 }

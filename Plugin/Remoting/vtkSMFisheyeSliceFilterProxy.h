@@ -71,7 +71,7 @@ public:
 
   /**
    * The slice orientation the lens values (SliceIndex, Center, Radius, InnerRadius) belong to:
-   * the last one pushed or loaded from a state; -1 before either.
+   * the last one pushed or loaded from a state; -1 before the proxy's first UpdateVTKObjects().
    */
   vtkGetMacro(LensOrientation, int);
 
@@ -93,10 +93,13 @@ protected:
   // False when nothing could be decided (no input).
   bool FollowOrientation(int from, int to);
   void OnPropertyPushed(vtkObject* caller, unsigned long event, void* name);
+  // vtkSMProxy pulls the information properties and loads them with LoadState().
+  void UpdatePropertyInformationInternal(vtkSMProperty* prop = nullptr) override;
 
   int LensOrientation = -1;
   bool LensInitialized = false;
   bool InFollowOrientation = false;
+  bool InPropertyInformationUpdate = false;
   unsigned long PushObserverTag = 0;
 
 private:
