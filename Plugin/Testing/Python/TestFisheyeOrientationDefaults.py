@@ -18,15 +18,21 @@ and on the phantom:
   order;
 - a saved state (.pvsm) loads with its values, and an orientation change after loading follows
   the same rule;
-- a filter without input takes an orientation change without an error.
+- a filter without input takes an orientation change without an error;
+- undo / redo of an orientation change give back the values as they were.
 """
 
 import os
 import sys
 
 import numpy as np
-from paraview import simple
-from paraview.modules.vtkRemotingServerManager import vtkSMPropertyHelper
+from paraview import servermanager, simple
+from paraview.modules.vtkRemotingServerManager import (
+    vtkSMPropertyHelper,
+    vtkSMProxyManager,
+    vtkSMUndoStack,
+    vtkSMUndoStackBuilder,
+)
 from vtkmodules.util.misc import calldata_type
 from vtkmodules.util.vtkConstants import VTK_STRING
 from vtkmodules.vtkCommonCore import vtkOutputWindow
@@ -256,5 +262,42 @@ check_values("phantom -> XZ", plens, phantom_volume.defaults("XZ"))
 check_output_slice("phantom -> XZ", plens, phantom_volume, "XZ",
                    phantom_volume.defaults("XZ")["SliceIndex"])
 check_quiet("phantom")
+
+# 7. Undo / redo (as pqUndoStack does them: restore the states, then push the modified proxies)
+# give back the values as they were, even one equal to the other orientation's default.
+print("--- 7. undo / redo")
+undo_stack = vtkSMUndoStack()
+builder = vtkSMUndoStackBuilder()
+builder.SetUndoStack(undo_stack)
+vtkSMProxyManager.GetProxyManager().SetUndoStackBuilder(builder)  # before the proxies exist
+ureader = simple.MetaFileSeriesReader(FileNames=[volume_path])
+ulens = FisheyeSliceFilter(Input=ureader)
+ulens.Radius = volume.defaults("YZ")["Radius"]  # set in XY: the YZ default, by chance
+before = lens_values(ulens)
+builder.Begin("SliceOrientation YZ")
+change_orientation(ulens, "YZ")
+builder.End()
+builder.PushToStack()
+after = lens_values(ulens)
+check_values("undo set: -> YZ", ulens, volume.defaults("YZ"))
+
+
+def replay(action):
+    builder.SetIgnoreAllChanges(True)
+    action()
+    servermanager.ProxyManager().SMProxyManager.UpdateRegisteredProxies(0)
+    builder.SetIgnoreAllChanges(False)
+
+
+for step, action, orientation, values in (("undo", undo_stack.Undo, "XY", before),
+                                          ("redo", undo_stack.Redo, "YZ", after),
+                                          ("undo again", undo_stack.Undo, "XY", before)):
+    replay(action)
+    ft.check(ulens.SliceOrientation == orientation,
+             "%s: SliceOrientation %r" % (step, ulens.SliceOrientation))
+    check_values(step, ulens, values)
+    check_output_slice(step, ulens, volume, orientation, values["SliceIndex"])
+vtkSMProxyManager.GetProxyManager().SetUndoStackBuilder(None)
+check_quiet("undo / redo")
 
 ft.finish()
