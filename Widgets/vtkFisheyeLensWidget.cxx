@@ -80,10 +80,65 @@ vtkTypeBool vtkFisheyeLensWidget::GetLensEnabled()
 //------------------------------------------------------------------------------
 void vtkFisheyeLensWidget::FireSingleChange()
 {
-  this->InvokeEvent(vtkCommand::StartInteractionEvent, nullptr);
-  this->InvokeEvent(vtkCommand::InteractionEvent, nullptr);
-  this->InvokeEvent(vtkCommand::EndInteractionEvent, nullptr);
+  if (this->FollowStroke)
+  {
+    this->InvokeEvent(vtkCommand::InteractionEvent, nullptr);
+  }
+  else
+  {
+    this->InvokeEvent(vtkCommand::StartInteractionEvent, nullptr);
+    this->InvokeEvent(vtkCommand::InteractionEvent, nullptr);
+    this->InvokeEvent(vtkCommand::EndInteractionEvent, nullptr);
+  }
   this->Render();
+}
+
+//------------------------------------------------------------------------------
+void vtkFisheyeLensWidget::ContinueFollowStroke()
+{
+  if (!this->FollowStroke)
+  {
+    this->FollowStroke = true;
+    this->InvokeEvent(vtkCommand::StartInteractionEvent, nullptr);
+  }
+  this->InvokeEvent(vtkCommand::InteractionEvent, nullptr);
+  this->Render();
+}
+
+//------------------------------------------------------------------------------
+void vtkFisheyeLensWidget::EndFollowStroke()
+{
+  if (this->FollowStroke)
+  {
+    this->FollowStroke = false;
+    this->InvokeEvent(vtkCommand::EndInteractionEvent, nullptr);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkFisheyeLensWidget::SetFollowCursor(vtkTypeBool follow)
+{
+  follow = follow ? 1 : 0;
+  if (this->FollowCursor == follow)
+  {
+    return;
+  }
+  this->FollowCursor = follow;
+  if (!follow)
+  {
+    this->EndFollowStroke();
+  }
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+void vtkFisheyeLensWidget::SetEnabled(int enabling)
+{
+  if (!enabling)
+  {
+    this->SetFollowCursor(0);
+  }
+  this->Superclass::SetEnabled(enabling);
 }
 
 //------------------------------------------------------------------------------
@@ -127,8 +182,11 @@ void vtkFisheyeLensWidget::SelectAction(vtkAbstractWidget* w)
   // A click while following drops the lens under the cursor.
   if (self->FollowCursor)
   {
-    self->MoveLensToCursor();
-    self->FollowCursor = 0;
+    if (self->MoveLensToCursor())
+    {
+      self->ContinueFollowStroke();
+    }
+    self->SetFollowCursor(0);
   }
   const int X = self->Interactor->GetEventPosition()[0];
   const int Y = self->Interactor->GetEventPosition()[1];
@@ -168,7 +226,7 @@ void vtkFisheyeLensWidget::MoveAction(vtkAbstractWidget* w)
   if (self->FollowCursor && rep->GetLensVisibility() && self->IsEventInLensViewport() &&
     self->MoveLensToCursor())
   {
-    self->FireSingleChange();
+    self->ContinueFollowStroke();
   }
 }
 
@@ -218,6 +276,14 @@ void vtkFisheyeLensWidget::KeyPressAction(vtkAbstractWidget* w)
     if (rep->GetLensVisibility())
     {
       rep->SetLensVisibility(0);
+      self->EventCallbackCommand->SetAbortFlag(1);
+      if (self->FollowStroke)
+      {
+        // The last change of the followed stroke, which then ends.
+        self->FireSingleChange();
+        self->SetFollowCursor(0);
+        return;
+      }
       self->FollowCursor = 0;
     }
     else
@@ -227,7 +293,7 @@ void vtkFisheyeLensWidget::KeyPressAction(vtkAbstractWidget* w)
         self->MoveLensToCursor();
       }
       rep->SetLensVisibility(1);
-      self->FollowCursor = 1;
+      self->SetFollowCursor(1);
     }
     self->EventCallbackCommand->SetAbortFlag(1);
     self->FireSingleChange();
@@ -262,4 +328,5 @@ void vtkFisheyeLensWidget::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "WidgetState: " << (this->WidgetState == Active ? "Active" : "Start") << "\n";
   os << indent << "FollowCursor: " << (this->FollowCursor ? "On" : "Off") << "\n";
+  os << indent << "FollowStroke: " << (this->FollowStroke ? "On" : "Off") << "\n";
 }

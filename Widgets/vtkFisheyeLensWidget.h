@@ -20,10 +20,15 @@
  * the lens where it is; the keys work wherever the cursor is.
  *
  * Every change fires StartInteractionEvent, InteractionEvent(s) and EndInteractionEvent, as
- * vtkSphereWidget2 does, so ParaView's property links pick it up: a drag fires one
- * InteractionEvent per move between its Start and End; a key, an O toggle and each followed
- * mouse move fire the three at once. LensEnabled is the representation's LensVisibility; a
- * filter's LensEnabled follows it by reading that after the events.
+ * vtkSphereWidget2 does, so ParaView's property links pick it up. One Start ... End pair is one
+ * stroke (one undo step in ParaView): a drag fires one InteractionEvent per move between its
+ * Start and End; a key and an O toggle fire the three at once; a followed stroke starts with
+ * the first followed mouse move (Start and Interaction), fires one InteractionEvent per further
+ * move (and per key pressed while following) and ends (EndInteractionEvent) when following
+ * ends: the drop (left press), O, SetFollowCursor(0), SetLensEnabled(0) or disabling the
+ * widget. Every change of the lens comes with an InteractionEvent: observers that follow the
+ * lens live read the representation after each one. LensEnabled is the representation's
+ * LensVisibility; a filter's LensEnabled follows it by reading that after the events.
  */
 
 #ifndef vtkFisheyeLensWidget_h
@@ -68,9 +73,10 @@ public:
   ///@{
   /**
    * Follow-cursor mode: while on (and the lens is on) the lens centre follows mouse moves
-   * without a button held. Key O switches it together with the lens. Default off.
+   * without a button held. Key O switches it together with the lens. Default off. Turning it
+   * off ends a followed stroke (EndInteractionEvent) if one is under way.
    */
-  vtkSetClampMacro(FollowCursor, vtkTypeBool, 0, 1);
+  virtual void SetFollowCursor(vtkTypeBool follow);
   vtkGetMacro(FollowCursor, vtkTypeBool);
   vtkBooleanMacro(FollowCursor, vtkTypeBool);
   ///@}
@@ -86,6 +92,16 @@ public:
    */
   vtkGetMacro(WidgetState, int);
 
+  /**
+   * Disabling the widget ends a followed stroke (EndInteractionEvent) first.
+   */
+  void SetEnabled(int enabling) override;
+
+  /**
+   * Whether a followed stroke is under way (its StartInteractionEvent fired, its End not yet).
+   */
+  vtkGetMacro(FollowStroke, bool);
+
 protected:
   vtkFisheyeLensWidget();
   ~vtkFisheyeLensWidget() override;
@@ -95,15 +111,22 @@ protected:
   static void MoveAction(vtkAbstractWidget* widget);
   static void KeyPressAction(vtkAbstractWidget* widget);
 
-  // Start, Interaction and End interaction events at once, then render.
+  // Start, Interaction and End interaction events at once (only Interaction inside a followed
+  // stroke: the change belongs to it), then render.
   void FireSingleChange();
   // Put the lens centre at the cursor; false when the cursor misses the slice plane.
   bool MoveLensToCursor();
   // Whether the event position is in the widget's renderer (a pane of a multi-pane view).
   bool IsEventInLensViewport();
 
+  // A followed stroke: Start on the first followed move, then Interaction per change.
+  void ContinueFollowStroke();
+  // End a followed stroke if one is under way (EndInteractionEvent).
+  void EndFollowStroke();
+
   int WidgetState = Start;
   vtkTypeBool FollowCursor = 0;
+  bool FollowStroke = false;
 
 private:
   vtkFisheyeLensWidget(const vtkFisheyeLensWidget&) = delete;

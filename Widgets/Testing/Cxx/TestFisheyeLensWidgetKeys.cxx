@@ -232,7 +232,8 @@ void TestFollowCursor(Scene& scene, double px, const std::string& n)
   vtkNew<FilterLink> link;
   link->Filter = filter;
   link->Rep = rep;
-  widget->AddObserver(vtkCommand::EndInteractionEvent, link);
+  // ParaView's panel follows the lens live on every InteractionEvent.
+  widget->AddObserver(vtkCommand::InteractionEvent, link);
 
   SetRadii(scene, 40, 30, px);
   widget->SetLensEnabled(0);
@@ -269,28 +270,38 @@ void TestFollowCursor(Scene& scene, double px, const std::string& n)
   Check(filter->GetLensEnabled() == 1, n + ": filter LensEnabled follows 'o' (on)");
   CheckPoint(filter->GetCenter(), w1, Tol, n + ": filter Center follows 'o'");
 
-  // Following: moves without a button move the lens, and still reach the camera.
+  // Following: moves without a button move the lens, and still reach the camera. The moves are
+  // one stroke: Start with the first, one InteractionEvent per move, End when following ends.
   scene.Clear();
   scene.Mouse(vtkCommand::MouseMoveEvent, p2);
   CheckPoint(rep->GetCenter(), w2, Tol, n + ": the lens follows the mouse");
   Check(scene.Passed(vtkCommand::MouseMoveEvent) == 1, n + ": followed move passed to the camera");
-  Check(scene.Starts() == 1 && scene.Interactions() == 1 && scene.Ends() == 1,
-    n + ": one event triple per followed move");
+  Check(scene.Starts() == 1 && scene.Interactions() == 1 && scene.Ends() == 0,
+    n + ": the first followed move starts a stroke");
+  Check(widget->GetFollowStroke(), n + ": followed stroke under way");
   CheckPoint(filter->GetCenter(), w2, Tol, n + ": filter Center follows the mouse");
-  // Keys work while following.
+  scene.Mouse(vtkCommand::MouseMoveEvent, p3);
+  scene.Mouse(vtkCommand::MouseMoveEvent, p2);
+  Check(scene.Starts() == 1 && scene.Interactions() == 3 && scene.Ends() == 0,
+    n + ": one InteractionEvent per further followed move, no new stroke");
+  // Keys work while following, as changes of the stroke.
   scene.Key("KP_Add", '+');
   CheckNear(rep->GetRadius() / px, 50, Tol, n + ": '+' while following");
   scene.Key("KP_Add", '+', true);
   CheckNear(rep->GetInnerRadius() / px, 38, Tol, n + ": Ctrl '+' while following");
   CheckNear(filter->GetRadius() / px, 50, Tol, n + ": filter R follows the keys");
   CheckNear(filter->GetInnerRadius() / px, 38, Tol, n + ": filter Ri follows the keys");
+  Check(scene.Starts() == 1 && scene.Interactions() == 5 && scene.Ends() == 0,
+    n + ": keys while following belong to the stroke");
 
-  // 'O' (upper case, Shift): off; the lens stays put and keeps its settings.
+  // 'O' (upper case, Shift): off; the lens stays put and keeps its settings; the stroke ends.
   scene.Clear();
   scene.Key("O", 'O', false, true);
   Check(!widget->GetLensEnabled() && !rep->GetLensVisibility(), n + ": 'O' turns the lens off");
   Check(!widget->GetFollowCursor(), n + ": 'O' ends follow mode");
-  Check(scene.Ends() == 1, n + ": 'O' fires the events");
+  Check(scene.Starts() == 0 && scene.Interactions() == 1 && scene.Ends() == 1,
+    n + ": 'O' is the stroke's last change and ends it");
+  Check(!widget->GetFollowStroke(), n + ": no stroke after 'O'");
   Check(filter->GetLensEnabled() == 0, n + ": filter LensEnabled follows 'O' (off)");
   scene.Mouse(vtkCommand::MouseMoveEvent, p3);
   CheckPoint(rep->GetCenter(), w2, Tol, n + ": lens off: no following");
@@ -309,12 +320,15 @@ void TestFollowCursor(Scene& scene, double px, const std::string& n)
   scene.Key(nullptr, 'O');
   Check(widget->GetLensEnabled() && widget->GetFollowCursor(), n + ": key code 'O' toggles on");
 
-  // A left press while following drops the lens there; the drag then moves it.
+  // A left press while following drops the lens there (ending the followed stroke); the drag
+  // then moves it as a stroke of its own.
   scene.Mouse(vtkCommand::MouseMoveEvent, p4);
   CheckPoint(rep->GetCenter(), w4, Tol, n + ": following to p4");
   scene.Clear();
   scene.Drag(p4, p5, 2);
   Check(!widget->GetFollowCursor(), n + ": left press ends follow mode");
+  Check(scene.Starts() == 1 && scene.Ends() == 2,
+    n + ": the drop ends the followed stroke, the drag is one");
   Check(widget->GetLensEnabled(), n + ": the lens stays on after the drop");
   CheckPoint(rep->GetCenter(), w5, Tol, n + ": the drop's drag moves the lens");
   Check(scene.Passed(vtkCommand::LeftButtonPressEvent) == 0, n + ": the drop press consumed");
@@ -327,8 +341,20 @@ void TestFollowCursor(Scene& scene, double px, const std::string& n)
   // Programmatic control.
   widget->SetLensEnabled(1);
   widget->FollowCursorOn();
+  scene.Clear();
+  scene.Mouse(vtkCommand::MouseMoveEvent, p2);
   widget->SetLensEnabled(0);
   Check(!widget->GetFollowCursor(), n + ": SetLensEnabled(0) ends follow mode");
+  Check(scene.Starts() == 1 && scene.Ends() == 1 && !widget->GetFollowStroke(),
+    n + ": SetLensEnabled(0) ends the followed stroke");
+  widget->SetLensEnabled(1);
+  widget->FollowCursorOn();
+  scene.Mouse(vtkCommand::MouseMoveEvent, p3);
+  scene.Clear();
+  widget->SetEnabled(0);
+  Check(scene.Ends() == 1 && !widget->GetFollowStroke() && !widget->GetFollowCursor(),
+    n + ": disabling the widget ends the followed stroke");
+  widget->SetEnabled(1);
   widget->SetLensEnabled(1);
   widget->RemoveObserver(link);
 }
