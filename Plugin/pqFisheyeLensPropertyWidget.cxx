@@ -1,18 +1,26 @@
 #include "pqFisheyeLensPropertyWidget.h"
 #include "ui_pqFisheyeLensPropertyWidget.h"
 
+#include "pqApplicationCore.h"
 #include "pqCoreUtilities.h"
+#include "pqProxy.h"
+#include "pqServerManagerModel.h"
+#include "pqUndoStack.h"
 #include "pqView.h"
 #include "vtkCommand.h"
 #include "vtkFisheyeSliceFilter.h"
 #include "vtkPVDataInformation.h"
+#include "vtkSMIntVectorProperty.h"
+#include "vtkSMNewWidgetRepresentationProxy.h"
 #include "vtkSMPropertyGroup.h"
 #include "vtkSMPropertyHelper.h"
 #include "vtkSMSourceProxy.h"
+#include "vtkSMTrace.h"
 #include "vtkSMUncheckedPropertyHelper.h"
 #include "vtkSMViewProxy.h"
 
 #include <QCoreApplication>
+#include <QKeyEvent>
 #include <QLabel>
 #include <QtDebug>
 
@@ -33,6 +41,26 @@ int NormalAxis(int orientation)
       return 1;
     default:
       return 2;
+  }
+}
+
+// Set a lens property's (applied) values from doubles; LensEnabled is an int property, which
+// vtkSMPropertyHelper cannot set from doubles.
+void SetValues(vtkSMProperty* prop, const std::vector<double>& values)
+{
+  const unsigned int count = static_cast<unsigned int>(values.size());
+  if (vtkSMIntVectorProperty::SafeDownCast(prop))
+  {
+    std::vector<int> ints;
+    for (double value : values)
+    {
+      ints.push_back(static_cast<int>(std::lround(value)));
+    }
+    vtkSMPropertyHelper(prop).Set(ints.data(), count);
+  }
+  else
+  {
+    vtkSMPropertyHelper(prop).Set(values.data(), count);
   }
 }
 
@@ -94,6 +122,18 @@ pqFisheyeLensPropertyWidget::pqFisheyeLensPropertyWidget(
 
   this->connect(ui.recenter, SIGNAL(clicked()), SLOT(recenterOnSlice()));
 
+  // The lens is live: field edits go to the filter at once (lensEdited) instead of waiting for
+  // Apply (pqPropertyWidget turns every link change into changeAvailable), and the widget's
+  // strokes are handled before the base class would mark the filter modified.
+  QObject::disconnect(&this->links(), SIGNAL(qtWidgetChanged()), this, SIGNAL(changeAvailable()));
+  this->connect(&this->links(), SIGNAL(qtWidgetChanged()), SLOT(lensEdited()));
+  for (unsigned long event : { vtkCommand::StartInteractionEvent, vtkCommand::InteractionEvent,
+         vtkCommand::EndInteractionEvent })
+  {
+    this->WidgetObservers.push_back(this->widgetProxy()->AddObserver(
+      event, this, &pqFisheyeLensPropertyWidget::onWidgetInteraction, 1.0f));
+  }
+
   // An orientation edited in the panel brings that orientation's lens defaults.
   if (vtkSMProperty* orientationProp = smproxy->GetProperty("SliceOrientation"))
   {
@@ -128,6 +168,218 @@ pqFisheyeLensPropertyWidget::~pqFisheyeLensPropertyWidget()
   {
     this->ObservedSlicePosition->RemoveObserver(this->SlicePositionObserver);
   }
+  for (unsigned long observer : this->WidgetObservers)
+  {
+    this->widgetProxy()->RemoveObserver(observer);
+  }
+  if (this->KeyWidget)
+  {
+    this->KeyWidget->removeEventFilter(this);
+  }
+}
+
+//-----------------------------------------------------------------------------
+std::vector<vtkSMProperty*> pqFisheyeLensPropertyWidget::lensProperties() const
+{
+  std::vector<vtkSMProperty*> props;
+  for (const char* function : { "Center", "Radius", "InnerRadius", "LensEnabled" })
+  {
+    if (vtkSMProperty* prop = this->propertyGroup()->GetProperty(function))
+    {
+      props.push_back(prop);
+    }
+  }
+  return props;
+}
+
+//-----------------------------------------------------------------------------
+bool pqFisheyeLensPropertyWidget::canApplyLive() const
+{
+  vtkSMProxy* filter = this->proxy();
+  pqProxy* item = filter
+    ? pqApplicationCore::instance()->getServerManagerModel()->findItem<pqProxy*>(filter)
+    : nullptr;
+  if (!item || item->modifiedState() == pqProxy::UNINITIALIZED)
+  {
+    return false;
+  }
+  for (const char* name : { "SliceOrientation", "SliceIndex" })
+  {
+    vtkSMProperty* prop = filter->GetProperty(name);
+    if (prop &&
+      vtkSMUncheckedPropertyHelper(prop).GetAsInt() != vtkSMPropertyHelper(prop).GetAsInt())
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+//-----------------------------------------------------------------------------
+void pqFisheyeLensPropertyWidget::beginLensStroke()
+{
+  this->InLensStroke = true;
+  this->LensStrokeStart.clear();
+  for (vtkSMProperty* prop : this->lensProperties())
+  {
+    this->LensStrokeStart.push_back(vtkSMPropertyHelper(prop).GetDoubleArray());
+  }
+}
+
+//-----------------------------------------------------------------------------
+void pqFisheyeLensPropertyWidget::applyLensLive()
+{
+  BEGIN_UNDO_EXCLUDE();
+  for (vtkSMProperty* prop : this->lensProperties())
+  {
+    vtkSMPropertyHelper(prop).Copy(vtkSMUncheckedPropertyHelper(prop));
+  }
+  this->proxy()->UpdateVTKObjects();
+  END_UNDO_EXCLUDE();
+}
+
+//-----------------------------------------------------------------------------
+void pqFisheyeLensPropertyWidget::endLensStroke()
+{
+  this->InLensStroke = false;
+  this->applyLensLive();
+  const std::vector<vtkSMProperty*> props = this->lensProperties();
+  std::vector<std::vector<double>> end;
+  for (vtkSMProperty* prop : props)
+  {
+    end.push_back(vtkSMPropertyHelper(prop).GetDoubleArray());
+  }
+  if (end == this->LensStrokeStart || end.size() != this->LensStrokeStart.size())
+  {
+    return;
+  }
+  // Back to the start values unrecorded, then to the end values as one undo step and one trace
+  // block (the trace writes the properties modified within its scope).
+  vtkSMProxy* filter = this->proxy();
+  BEGIN_UNDO_EXCLUDE();
+  for (size_t i = 0; i < props.size(); ++i)
+  {
+    SetValues(props[i], this->LensStrokeStart[i]);
+  }
+  filter->UpdateVTKObjects();
+  END_UNDO_EXCLUDE();
+
+  BEGIN_UNDO_SET(tr("Change Fisheye Lens"));
+  {
+    SM_SCOPED_TRACE(PropertiesModified).arg("proxy", filter);
+    for (size_t i = 0; i < props.size(); ++i)
+    {
+      SetValues(props[i], end[i]);
+    }
+    filter->UpdateVTKObjects();
+  }
+  END_UNDO_SET();
+}
+
+//-----------------------------------------------------------------------------
+bool pqFisheyeLensPropertyWidget::onWidgetInteraction(
+  vtkObject* vtkNotUsed(caller), unsigned long event, void* vtkNotUsed(callData))
+{
+  // ParaView copies the widget's values to the filter's unchecked properties right after its
+  // observers: do it first, so that this stroke sees them.
+  if (vtkSMProxy* rep = this->widgetProxy()->GetRepresentationProxy())
+  {
+    rep->UpdatePropertyInformation();
+  }
+  const bool live = this->InLensStroke || this->canApplyLive();
+  switch (event)
+  {
+    case vtkCommand::StartInteractionEvent:
+      if (live)
+      {
+        this->beginLensStroke();
+      }
+      else
+      {
+        Q_EMIT this->changeAvailable();
+      }
+      Q_EMIT this->startInteraction();
+      break;
+    case vtkCommand::InteractionEvent:
+      if (live)
+      {
+        if (!this->InLensStroke)
+        {
+          this->beginLensStroke();
+        }
+        this->applyLensLive();
+      }
+      else
+      {
+        Q_EMIT this->changeAvailable();
+      }
+      Q_EMIT this->interaction();
+      break;
+    default:
+      if (live)
+      {
+        if (!this->InLensStroke)
+        {
+          this->beginLensStroke();
+        }
+        this->endLensStroke();
+      }
+      else
+      {
+        Q_EMIT this->changeAvailable();
+        Q_EMIT this->changeFinished();
+      }
+      Q_EMIT this->endInteraction();
+      break;
+  }
+  // Abort: the base class's observers would turn the stroke into pending changes (Apply).
+  return true;
+}
+
+//-----------------------------------------------------------------------------
+void pqFisheyeLensPropertyWidget::lensEdited()
+{
+  if (this->InLensStroke)
+  {
+    // A widget stroke is under way; it takes this value with it.
+    return;
+  }
+  if (!this->canApplyLive())
+  {
+    Q_EMIT this->changeAvailable();
+    return;
+  }
+  this->beginLensStroke();
+  this->endLensStroke();
+  this->render();
+}
+
+//-----------------------------------------------------------------------------
+bool pqFisheyeLensPropertyWidget::lensTakesKeys() const
+{
+  vtkSMProxy* wdgProxy = this->widgetProxy();
+  return wdgProxy && this->isSelected() && this->isWidgetVisible() &&
+    vtkSMPropertyHelper(wdgProxy, "LensEnabled").GetAsInt() != 0;
+}
+
+//-----------------------------------------------------------------------------
+bool pqFisheyeLensPropertyWidget::eventFilter(QObject* watched, QEvent* event)
+{
+  if (event->type() == QEvent::ShortcutOverride && watched == this->KeyWidget &&
+    this->lensTakesKeys())
+  {
+    const QKeyEvent* keyEvent = static_cast<QKeyEvent*>(event);
+    const int key = keyEvent->key();
+    if (key == Qt::Key_Plus || key == Qt::Key_Minus ||
+      (key == Qt::Key_Equal && (keyEvent->modifiers() & Qt::ShiftModifier)))
+    {
+      // An accepted override delivers the key to the view (and the lens widget) instead of
+      // triggering the main window's shortcut.
+      event->accept();
+      return true;
+    }
+  }
+  return this->Superclass::eventFilter(watched, event);
 }
 
 //-----------------------------------------------------------------------------
@@ -146,6 +398,19 @@ vtkSMProperty* pqFisheyeLensPropertyWidget::orthographicSlicePosition() const
 void pqFisheyeLensPropertyWidget::setView(pqView* pview)
 {
   this->Superclass::setView(pview);
+  QWidget* keyWidget = this->view() ? this->view()->widget() : nullptr;
+  if (keyWidget != this->KeyWidget)
+  {
+    if (this->KeyWidget)
+    {
+      this->KeyWidget->removeEventFilter(this);
+    }
+    this->KeyWidget = keyWidget;
+    if (keyWidget)
+    {
+      keyWidget->installEventFilter(this);
+    }
+  }
   vtkSMProperty* position = this->orthographicSlicePosition();
   if (position == this->ObservedSlicePosition)
   {
@@ -380,6 +645,7 @@ void pqFisheyeLensPropertyWidget::startFollowingCursor()
   {
     this->ShowLens->setChecked(true);
   }
+  this->lensEdited();
   this->render();
 }
 
@@ -406,7 +672,5 @@ void pqFisheyeLensPropertyWidget::recenterOnSlice()
   }
   vtkSMPropertyHelper(wdgProxy, "Center").Set(center, 3);
   wdgProxy->UpdateVTKObjects();
-  Q_EMIT this->changeAvailable();
-  Q_EMIT this->changeFinished();
-  this->render();
+  this->lensEdited();
 }

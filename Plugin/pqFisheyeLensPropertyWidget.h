@@ -27,6 +27,19 @@
  * A filter proxy carrying the annotation "FisheyeLens.FollowCursor" (set by the "Fisheye Lens"
  * action) starts the widget in follow-cursor mode when the widget is created or placed (the
  * action updates the filter after setting it); the annotation is then removed.
+ *
+ * The lens is live: the lens properties (the group's Center, Radius, InnerRadius and
+ * LensEnabled) changed by the widget (drags, keys, followed moves), by the Lens group's fields or
+ * buttons go to the filter at once, Auto Apply or not, as a representation property would, and
+ * never light the Apply button. One widget stroke (a drag, a key, a followed stroke from its
+ * first move to the drop) or one field edit is one undo step and one Python trace block. The
+ * other properties keep ParaView's Apply behaviour; while one of the slice properties
+ * (SliceOrientation, SliceIndex) has an unapplied change, or before the filter's first Apply,
+ * the lens changes wait for Apply with them (the lens values belong to that slice).
+ *
+ * The view's widget takes the lens keys (+, -, keypad + and -, Shift =) while the lens widget is
+ * shown and on: ParaView binds + and - to "grow / shrink selection" shortcuts of the main window,
+ * which would otherwise take them before the view sees them.
  */
 
 #ifndef pqFisheyeLensPropertyWidget_h
@@ -35,10 +48,14 @@
 #include "pqInteractivePropertyWidget.h"
 #include "vtkWeakPointer.h" // for ObservedSlicePosition
 
+#include <QPointer>
+
 #include <initializer_list>
+#include <vector>
 
 class QCheckBox;
 class QLabel;
+class vtkObject;
 class vtkSMProperty;
 
 class pqFisheyeLensPropertyWidget : public pqInteractivePropertyWidget
@@ -98,6 +115,17 @@ protected Q_SLOTS:
    */
   void orientationApplied();
 
+  /**
+   * A lens field or check box of the panel was edited: apply it live (one undo step).
+   */
+  void lensEdited();
+
+protected:
+  /**
+   * Takes the lens keys from ParaView's + / - shortcuts in the view (ShortcutOverride).
+   */
+  bool eventFilter(QObject* watched, QEvent* event) override;
+
 private:
   Q_DISABLE_COPY(pqFisheyeLensPropertyWidget)
 
@@ -111,12 +139,35 @@ private:
   // The view's SlicePosition property when the view is an Orthographic Slice View.
   vtkSMProperty* orthographicSlicePosition() const;
 
+  // The widget proxy's Start/Interaction/EndInteraction events, observed before the base
+  // class's (which would mark the filter modified): the lens strokes. Returns true (abort).
+  bool onWidgetInteraction(vtkObject* caller, unsigned long event, void* callData);
+  // Whether lens changes can go to the filter now (applied once, no pending slice change).
+  bool canApplyLive() const;
+  // The group's lens properties of the filter.
+  std::vector<vtkSMProperty*> lensProperties() const;
+  // Start a stroke: remember the filter's applied lens values.
+  void beginLensStroke();
+  // The lens' pending (unchecked) values become the applied ones, outside undo and trace.
+  void applyLensLive();
+  // End a stroke: one undo step and one trace block from the stroke's start to its end values.
+  void endLensStroke();
+  // Whether the widget is shown and on, so that it takes the lens keys.
+  bool lensTakesKeys() const;
+
   QCheckBox* ShowLens = nullptr;
   // The Slice Orientation the lens values in the panel belong to.
   int LensOrientation = -1;
   // Observer of the observed view's SlicePosition property.
   vtkWeakPointer<vtkSMProperty> ObservedSlicePosition;
   unsigned long SlicePositionObserver = 0;
+  // Observers of the widget proxy's interaction events.
+  std::vector<unsigned long> WidgetObservers;
+  // A stroke is under way, and the filter's lens values at its start.
+  bool InLensStroke = false;
+  std::vector<std::vector<double>> LensStrokeStart;
+  // The view widget the key filter is installed on.
+  QPointer<QWidget> KeyWidget;
 };
 
 #endif
