@@ -72,9 +72,29 @@ def _circle(center, radius, normal_axis, offset):
                           Resolution=180, Close=1)
 
 
+def _show_lens_marks(view, center, radius, inner, spacing, lens_enabled):
+    """Lens outline: thick at Radius, thin at InnerRadius (the input disc shown inside Radius)."""
+    towards_camera = -0.5 * spacing[1]
+    outer = _circle(center, radius, 1, towards_camera)
+    inner_circle = _circle(center, inner, 1, towards_camera)
+    for source, width, opacity in ((outer, 3.0, 1.0), (inner_circle, 1.5, 0.8)):
+        shown = simple.Show(source, view)
+        shown.ColorArrayName = ["POINTS", ""]
+        shown.AmbientColor = list(LENS_COLOR)
+        shown.DiffuseColor = list(LENS_COLOR)
+        shown.LineWidth = width
+        shown.Opacity = opacity
+        if not lens_enabled:
+            shown.Opacity = 0.35 * opacity
+
+
 def build_scene(data_path, plugin_path, view=None, lens_enabled=True, view_size=(1200, 1000),
-                annotate=True):
-    """Builds the sample scene in view (a new render view if None); returns a dict of proxies."""
+                annotate=True, lens_marks=True):
+    """Builds the sample scene in view (a new render view if None); returns a dict of proxies.
+
+    lens_marks: draw the lens outline (two Ellipse sources) and a caption with the lens values,
+    for pictures without the interactive lens widget (pvpython). The GUI shows the widget
+    instead, which follows the lens; static marks would stay behind after the first drag."""
     FisheyeSliceFilter = load_plugin(plugin_path)
     pore = read_pores(data_path)[0]
 
@@ -130,21 +150,9 @@ def build_scene(data_path, plugin_path, view=None, lens_enabled=True, view_size=
     else:
         display.SetScalarBarVisibility(view, False)
 
-    # Lens outline: thick at Radius, thin at InnerRadius (the input disc shown inside Radius).
-    towards_camera = -0.5 * spacing[1]
-    outer = _circle(center, radius, 1, towards_camera)
-    inner_circle = _circle(center, inner, 1, towards_camera)
-    for source, width, opacity in ((outer, 3.0, 1.0), (inner_circle, 1.5, 0.8)):
-        shown = simple.Show(source, view)
-        shown.ColorArrayName = ["POINTS", ""]
-        shown.AmbientColor = list(LENS_COLOR)
-        shown.DiffuseColor = list(LENS_COLOR)
-        shown.LineWidth = width
-        shown.Opacity = opacity
-        if not lens_enabled:
-            shown.Opacity = 0.35 * opacity
-
-    if annotate:
+    if lens_marks:
+        _show_lens_marks(view, center, radius, inner, spacing, lens_enabled)
+    if annotate and lens_marks:
         text = simple.Text(registrationName="Caption")
         state = "on" if lens_enabled else "off (LensEnabled 0), outline around"
         text.Text = ("FisheyeSliceFilter, XZ slice %d, lens %s the showcase pore\n"
