@@ -13,7 +13,7 @@ packages=(
   libfreetype-dev libavcodec-dev libavformat-dev libavutil-dev libswscale-dev libeigen3-dev
   libexpat1-dev libboost-dev libdouble-conversion-dev libx11-dev libgl-dev libxt-dev
   python3-dev python3-mpi4py python3-numpy
-  xvfb xauth
+  xvfb xauth xdotool
   cmake g++ make
 )
 

@@ -8,6 +8,7 @@
 #   Plugin.Python.WidgetProxies                   lens widget proxies, Lens group, widget -> filter
 #   Plugin.XMLDocumentation                       every property documented, pvpython names
 #   Plugin.MainJob.Headless / Plugin.GUI.MainJobScene   the main job's scene, pvpython and GUI
+#   Plugin.GUI.RealInput                          real X keys and drag in the main job's GUI
 #   pv.FisheyeLens*                               XML GUI tests of the interactive lens (below)
 #
 # The rendering and GUI tests need an X display: scripts/test.sh runs ctest under xvfb-run.
@@ -95,6 +96,19 @@ set_tests_properties(Plugin.GUI.MainJobScene PROPERTIES
   FIXTURES_REQUIRED FisheyePhantomSmall LABELS "FisheyeLens;Plugin;GUI" TIMEOUT 300
   PASS_REGULAR_EXPRESSION "fisheye_gui: scene ready: FisheyeSliceFilter output extent \\[0, 199, 14, 14, 0, 199\\], 40000 points"
   FAIL_REGULAR_EXPRESSION "Traceback|ERR\\|")
+
+# The lens in the GUI driven by real X input (xdotool under the suite's Xvfb): the thesis keys
+# reach the lens (not ParaView's + / - shortcuts), keys and a drag update the image without
+# Apply, one undo step per key and per drag. On the main job's data (800 x 75 x 800).
+add_test(NAME Plugin.GUI.RealInput
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/GUI/TestFisheyeRealInput.py"
+    "$<TARGET_FILE:ParaView::paraview>" "$<TARGET_FILE_DIR:FisheyeLens>" "${_fisheye_full}"
+    "${PROJECT_SOURCE_DIR}/scripts" "${_fisheye_temp}/RealInput")
+set_tests_properties(Plugin.GUI.RealInput PROPERTIES
+  FIXTURES_REQUIRED FisheyePhantomFull LABELS "FisheyeLens;Plugin;GUI" TIMEOUT 300
+  # One X server for the suite: no other GUI test may take the pointer and keyboard meanwhile.
+  RUN_SERIAL ON
+  FAIL_REGULAR_EXPRESSION "FAIL:|Traceback")
 
 # ParaView XML GUI tests (pv.<Script>): the plugin loaded by the client, the phantom from the
 # test data directory ($PARAVIEW_DATA_ROOT), the view compared at the end with the committed

@@ -2,7 +2,7 @@
 <!-- pv.FisheyeLensPanel: the Properties panel drives the lens widget. Starts the lens with the
      toolbar button on the small phantom, drops it at the upper left with a left click (the
      panel's Center follows), edits Slice Orientation to XY (the XY slice's lens defaults) and
-     back to XZ (the applied lens again), presses "Re-centre on slice" (the panel's Center goes back to the
+     back to XZ (the applied lens again: the drop, applied live), presses "Re-centre on slice" (the panel's Center goes back to the
      middle of the slice), types Radius 600 and Inner Radius 450, applies; then + in the view, Apply, Undo, Redo, Undo
      (the panel values follow each step). The test driver then
      compares the view (the lens widget centred with the typed radii, the slice through the
@@ -19,14 +19,14 @@
   <pqcheck object="pqClientMainWindow/propertiesDock/propertiesPanel/scrollArea/qt_scrollarea_viewport/scrollAreaWidgetContents/PropertiesFrame/ProxyPanel/InteractiveFisheyeLens/centerX" property="text" arguments="453.7464213306316" />
   <!-- Slice Orientation edited to XY (not applied): the XY slice's defaults, the middle slice
        99 and R = 0.4 * 29 * 10.5 = 121.8 (the 200 x 30 slice); back to XZ: the applied lens
-       (centred; the unapplied drop is gone). -->
+       (the drop, which the live lens applied at once). -->
   <pqevent object="pqClientMainWindow/propertiesDock/propertiesPanel/scrollArea/qt_scrollarea_viewport/scrollAreaWidgetContents/PropertiesFrame/ProxyPanel/SliceOrientation/ComboBox" command="set_string" arguments="XY" />
   <pqcheck object="pqClientMainWindow/propertiesDock/propertiesPanel/scrollArea/qt_scrollarea_viewport/scrollAreaWidgetContents/PropertiesFrame/ProxyPanel/SliceIndex/IntRangeWidget/LineEdit" property="text" arguments="99" />
   <pqcheck object="pqClientMainWindow/propertiesDock/propertiesPanel/scrollArea/qt_scrollarea_viewport/scrollAreaWidgetContents/PropertiesFrame/ProxyPanel/InteractiveFisheyeLens/centerZ" property="text" arguments="1039.5" />
   <pqcheck object="pqClientMainWindow/propertiesDock/propertiesPanel/scrollArea/qt_scrollarea_viewport/scrollAreaWidgetContents/PropertiesFrame/ProxyPanel/InteractiveFisheyeLens/radius" property="text" arguments="121.80000000000001" />
   <pqevent object="pqClientMainWindow/propertiesDock/propertiesPanel/scrollArea/qt_scrollarea_viewport/scrollAreaWidgetContents/PropertiesFrame/ProxyPanel/SliceOrientation/ComboBox" command="set_string" arguments="XZ" />
   <pqcheck object="pqClientMainWindow/propertiesDock/propertiesPanel/scrollArea/qt_scrollarea_viewport/scrollAreaWidgetContents/PropertiesFrame/ProxyPanel/SliceIndex/IntRangeWidget/LineEdit" property="text" arguments="14" />
-  <pqcheck object="pqClientMainWindow/propertiesDock/propertiesPanel/scrollArea/qt_scrollarea_viewport/scrollAreaWidgetContents/PropertiesFrame/ProxyPanel/InteractiveFisheyeLens/centerX" property="text" arguments="1044.75" />
+  <pqcheck object="pqClientMainWindow/propertiesDock/propertiesPanel/scrollArea/qt_scrollarea_viewport/scrollAreaWidgetContents/PropertiesFrame/ProxyPanel/InteractiveFisheyeLens/centerX" property="text" arguments="453.7464213306316" />
   <pqcheck object="pqClientMainWindow/propertiesDock/propertiesPanel/scrollArea/qt_scrollarea_viewport/scrollAreaWidgetContents/PropertiesFrame/ProxyPanel/InteractiveFisheyeLens/radius" property="text" arguments="835.8000000000001" />
   <pqevent object="pqClientMainWindow/propertiesDock/propertiesPanel/scrollArea/qt_scrollarea_viewport/scrollAreaWidgetContents/PropertiesFrame/ProxyPanel/InteractiveFisheyeLens/recenter" command="activate" arguments="" />
   <!-- The middle of the 200 x 200 slice of spacing 10.5: 99.5 * 10.5. -->

@@ -1,0 +1,191 @@
+"""The lens in the ParaView GUI driven by real X input (xdotool), as a user meets it.
+
+    python3 TestFisheyeRealInput.py PARAVIEW PLUGIN_DIR PHANTOM.mhd SCRIPTS_DIR WORK_DIR
+
+Starts the main job's GUI scene (scripts/fisheye_gui.py through fisheye_gui_probe.py) on the
+display in $DISPLAY, then with real key presses and a real mouse drag (xdotool: the X server's
+input path, which ParaView's own XML test playback does not take) checks that
+  - + (Shift =), keypad +, - and Ctrl - change Radius / Inner Radius by the documented steps
+    (10 px for Radius, with Inner Radius moving along; Ctrl -: Inner Radius 2 px larger): they
+    are not taken by ParaView's own + / - shortcuts;
+  - a left drag inside the lens moves Center by the dragged distance;
+  - after each, without Apply, the image is up to date: the filter's output equals a fresh
+    filter's output for the same lens (the probe in the GUI compares every value);
+  - each key and the whole drag are one undo step each ("Change Fisheye Lens"), and Ctrl+Z
+    (ParaView's Undo) takes the whole drag back in one step.
+Prints "FAIL: ..." for each failed check and exits non-zero.
+"""
+import json
+import os
+import shutil
+import subprocess
+import sys
+import time
+
+paraview, plugin_dir, phantom, scripts_dir, work = sys.argv[1:6]
+failures = []
+
+
+def check(condition, message):
+    print(("ok: " if condition else "FAIL: ") + message, flush=True)
+    if not condition:
+        failures.append(message)
+
+
+def xdotool(*args):
+    return subprocess.run(["xdotool"] + [str(a) for a in args], check=True,
+                          capture_output=True, text=True).stdout
+
+
+probe_dir = os.path.join(work, "probe")
+shutil.rmtree(work, ignore_errors=True)
+os.makedirs(probe_dir)
+# Fresh user settings with the welcome dialog off (its modal window would take the input).
+config = os.path.join(work, "config")
+os.makedirs(os.path.join(config, "ParaView"))
+# pqSettings' file is ParaView<full version>.ini ("paraview version 5.11.0").
+version = subprocess.run([paraview, "--version"], capture_output=True, text=True,
+                         env=dict(os.environ, QT_QPA_PLATFORM="offscreen")).stdout.split()[-1]
+with open(os.path.join(config, "ParaView", "ParaView%s.ini" % version), "w") as handle:
+    handle.write("[General]\nGeneralSettings.ShowWelcomeDialog=0\n")
+env = dict(os.environ, XDG_CONFIG_HOME=config, HOME=work, PV_PLUGIN_PATH=plugin_dir,
+           PYTHONPATH=scripts_dir + os.pathsep + os.path.dirname(os.path.abspath(__file__)),
+           FISHEYE_PLUGIN=os.path.join(plugin_dir, "FisheyeLens.so"), FISHEYE_DATA=phantom,
+           FISHEYE_PROBE_DIR=probe_dir)
+log = open(os.path.join(work, "paraview.log"), "w")
+gui = subprocess.Popen([paraview, "--script=" + os.path.join(
+    os.path.dirname(os.path.abspath(__file__)), "fisheye_gui_probe.py")],
+    env=env, stdout=log, stderr=subprocess.STDOUT)
+
+
+def ask(timeout=60.0):
+    reply_path = os.path.join(probe_dir, "reply")
+    if os.path.exists(reply_path):
+        os.remove(reply_path)
+    with open(os.path.join(probe_dir, "command"), "w") as handle:
+        handle.write("state")
+    end = time.time() + timeout
+    while time.time() < end:
+        if os.path.exists(reply_path):
+            with open(reply_path) as handle:
+                reply = json.load(handle)
+            if "error" in reply:
+                raise RuntimeError("probe: " + reply["error"])
+            return reply
+        if gui.poll() is not None:
+            raise RuntimeError("ParaView exited (%s)" % gui.returncode)
+        time.sleep(0.05)
+    raise RuntimeError("probe did not answer")
+
+
+def settle():
+    """Waits until ParaView has handled the input (the probe answers between events)."""
+    time.sleep(0.3)
+    return ask()
+
+
+try:
+    state = ask(timeout=120.0)  # the scene is built and the event loop runs
+    window = xdotool("search", "--onlyvisible", "--name", "^ParaView 5").split()[0]
+    xdotool("windowmove", window, 0, 0)
+    xdotool("windowsize", window, 1200, 900)
+    time.sleep(1.0)
+    px = state["world_per_pixel"]
+    spacing = 10.5  # the phantom's voxel size: 1 lens px
+    # Where the view is on the screen: move the mouse into the middle of the window and read the
+    # event position the view's interactor saw (VTK's y axis points up).
+    xdotool("mousemove", 700, 450)
+    xdotool("mousemove", 701, 451)
+    state = settle()
+    px = state["world_per_pixel"]
+    ex, ey = state["event_position"]
+    height = state["view_size"][1]
+    left, top = 701 - ex, 451 - (height - 1 - ey)
+
+    def to_screen(world_u, world_v):
+        """Screen position of an in-plane point (x, z) of the XZ slice (camera along +y)."""
+        cx, _, cz = state0["applied"]["Center"]
+        cex, cey = centre_px
+        return (int(round(left + cex + (world_u - cx) / px)),
+                int(round(top + (height - 1 - cey) - (world_v - cz) / px)))
+
+    state0 = state
+    # The lens centre in display pixels: the camera is centred on it (the main job's 2D view).
+    centre_px = (state["view_size"][0] / 2.0, state["view_size"][1] / 2.0)
+    r0, ri0 = state["applied"]["Radius"], state["applied"]["InnerRadius"]
+    check(state["up_to_date"], "start: the view shows the filter's output for its lens")
+
+    # Focus the view: a click outside the lens (left to the camera).
+    corner = to_screen(state0["applied"]["Center"][0] - 1.8 * r0,
+                       state0["applied"]["Center"][2] - 1.5 * r0)
+    xdotool("mousemove", *corner)
+    xdotool("click", 1)
+    settle()
+
+    steps = [("plus", 10, 10), ("KP_Add", 10, 10), ("minus", -10, -10), ("ctrl+minus", 0, 2),
+             ("shift+equal", 10, 10)]
+    radius, inner = r0, ri0
+    for key, d_radius, d_inner in steps:
+        xdotool("key", key)
+        state = settle()
+        radius += d_radius * spacing
+        inner += d_inner * spacing
+        got_r, got_ri = state["applied"]["Radius"], state["applied"]["InnerRadius"]
+        check(abs(got_r - radius) < 1e-6 and abs(got_ri - inner) < 1e-6,
+              "key %s: Radius %g, Inner Radius %g (expected %g, %g)"
+              % (key, got_r, got_ri, radius, inner))
+        check(state["up_to_date"],
+              "key %s: the image is up to date without Apply (%d values differ)"
+              % (key, state["differing_values"]))
+
+    # A real drag inside the lens: press at the centre, move in steps, release.
+    c0 = state["applied"]["Center"]
+    start = to_screen(c0[0], c0[2])
+    du, dv = 60, -40  # screen pixels: right and down
+    xdotool("mousemove", *start)
+    settle()
+    xdotool("mousedown", 1)
+    for i in range(1, 11):
+        xdotool("mousemove", start[0] + du * i // 10, start[1] + dv * i // 10)
+        time.sleep(0.05)
+    xdotool("mouseup", 1)
+    state = settle()
+    c1 = state["applied"]["Center"]
+    moved = (c1[0] - c0[0], c1[2] - c0[2])
+    expected = (du * px, -dv * px)
+    check(abs(moved[0] - expected[0]) <= 1.5 * px and abs(moved[1] - expected[1]) <= 1.5 * px,
+          "drag: Center moved by (%.1f, %.1f), expected (%.1f, %.1f) world units"
+          % (moved[0], moved[1], expected[0], expected[1]))
+    check(abs(c1[1] - c0[1]) < 1e-9, "drag: Center stays on the slice")
+    check(state["up_to_date"],
+          "drag: the image is up to date without Apply (%d values differ)"
+          % state["differing_values"])
+
+    lens_sets = state["undo_sets"].count("Change Fisheye Lens")
+    check(lens_sets == len(steps) + 1,
+          "one undo step per key and one for the whole drag (%d lens steps of %s)"
+          % (lens_sets, state["undo_sets"]))
+
+    # Ctrl+Z: the whole drag is one undo step.
+    xdotool("key", "ctrl+z")
+    state = settle()
+    check(max(abs(a - b) for a, b in zip(state["applied"]["Center"], c0)) < 1e-9,
+          "Ctrl+Z: one undo step takes the whole drag back (Center %s, before the drag %s)"
+          % (state["applied"]["Center"], c0))
+    check(state["up_to_date"], "Ctrl+Z: the image follows the undo")
+except Exception as error:  # a broken GUI or probe is a failure, not a crash of the driver
+    check(False, "driver: %s" % error)
+finally:
+    gui.terminate()
+    try:
+        gui.wait(timeout=20)
+    except subprocess.TimeoutExpired:
+        gui.kill()
+    log.close()
+
+if failures:
+    print("--- ParaView's output:")
+    with open(os.path.join(work, "paraview.log")) as handle:
+        print(handle.read()[-4000:])
+print("TestFisheyeRealInput: %d failure(s)" % len(failures))
+sys.exit(1 if failures else 0)
