@@ -3,6 +3,7 @@ set(classes
   vtkFisheyeSliceFilter)
 
 set(nowrap_classes
+  vtkFisheyeArrayRange
   vtkFisheyeDisplacementGrid
   vtkFisheyeLensLandmarks
   vtkFisheyeParallel

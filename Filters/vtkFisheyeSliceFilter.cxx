@@ -5,6 +5,7 @@
 #include "vtkDataArray.h"
 #include "vtkDataSetAttributes.h"
 #include "vtkFieldData.h"
+#include "vtkFisheyeArrayRange.h"
 #include "vtkFisheyeDisplacementGrid.h"
 #include "vtkFisheyeLensLandmarks.h"
 #include "vtkFisheyeParallel.h"
@@ -24,6 +25,7 @@
 #include <cmath>
 #include <cstring>
 #include <memory>
+#include <mutex>
 #include <sstream>
 #include <vector>
 
@@ -166,8 +168,21 @@ struct vtkFisheyeSliceFilter::SliceInVolumeState
   }
 };
 
+// The output arrays of the last update (Current: normally still in the output, and held by a
+// view's representation if one shows it) and the older ones that update did not reuse (Spare:
+// free again once the representation took the newer output). An array is rewritten only when
+// the pool's reference is its only one, so two arrays per output array suffice for a view.
+struct vtkFisheyeSliceFilter::OutputArrayPool
+{
+  std::vector<vtkSmartPointer<vtkDataArray>> Current;
+  std::vector<vtkSmartPointer<vtkDataArray>> Spare;
+};
+
 //------------------------------------------------------------------------------
-vtkFisheyeSliceFilter::vtkFisheyeSliceFilter() = default;
+vtkFisheyeSliceFilter::vtkFisheyeSliceFilter()
+  : OutputArrays(new OutputArrayPool)
+{
+}
 
 //------------------------------------------------------------------------------
 vtkFisheyeSliceFilter::~vtkFisheyeSliceFilter() = default;
@@ -381,10 +396,17 @@ int vtkFisheyeSliceFilter::RequestData(
     vtkErrorMacro("Input and output must be vtkImageData.");
     return 0;
   }
-  // Keep the previous output's arrays: those nobody else holds are reused below, which spares
-  // the page faults of fresh allocations (the bulk of an update's cost for large slices).
-  vtkNew<vtkPointData> previous;
-  previous->ShallowCopy(output->GetPointData());
+  // Arrays to reuse: the filter's own from its last updates (Current first). Those nobody else
+  // holds are rewritten below, which spares the page faults of fresh allocations (the bulk of
+  // an update's cost for large slices). Only a successful warp puts arrays back in the pool.
+  std::vector<vtkSmartPointer<vtkDataArray>> candidates = std::move(this->OutputArrays->Current);
+  const size_t numCurrent = candidates.size();
+  for (vtkSmartPointer<vtkDataArray>& spare : this->OutputArrays->Spare)
+  {
+    candidates.push_back(std::move(spare));
+  }
+  this->OutputArrays->Current.clear();
+  this->OutputArrays->Spare.clear();
   output->Initialize();
 
   int ext[6];
@@ -534,12 +556,25 @@ int vtkFisheyeSliceFilter::RequestData(
         << "' is not numeric; it is not passed to the output.");
       continue;
     }
-    // Reusable: held only by `previous` and `out`, and of the same kind and size.
-    vtkSmartPointer<vtkDataArray> out = in->GetName() ? previous->GetArray(in->GetName()) : nullptr;
-    if (!out || out->GetReferenceCount() != 2 || out == in ||
-      std::strcmp(out->GetClassName(), in->GetClassName()) != 0 ||
-      out->GetNumberOfComponents() != in->GetNumberOfComponents() ||
-      out->GetNumberOfTuples() != outTuples)
+    // Reusable: referenced only by `candidates` (no output, representation or user holds it),
+    // and of the same name, kind and size.
+    const auto sameName = [](const char* a, const char* b)
+    { return (!a && !b) || (a && b && std::strcmp(a, b) == 0); };
+    vtkSmartPointer<vtkDataArray> out;
+    for (vtkSmartPointer<vtkDataArray>& candidate : candidates)
+    {
+      if (candidate && candidate->GetReferenceCount() == 1 && candidate != in &&
+        sameName(candidate->GetName(), in->GetName()) &&
+        std::strcmp(candidate->GetClassName(), in->GetClassName()) == 0 &&
+        candidate->GetNumberOfComponents() == in->GetNumberOfComponents() &&
+        candidate->GetNumberOfTuples() == outTuples)
+      {
+        out = candidate;
+        candidate = nullptr; // taken: not a spare any more
+        break;
+      }
+    }
+    if (!out)
     {
       out = vtkSmartPointer<vtkDataArray>::Take(in->NewInstance());
       reusedTimes.push_back(0);
@@ -547,7 +582,7 @@ int vtkFisheyeSliceFilter::RequestData(
     else
     {
       reusedTimes.push_back(out->GetMTime());
-      out->Modified();
+      out->Modified(); // also drops its range caches (written again below)
     }
     out->SetName(in->GetName());
     out->SetNumberOfComponents(in->GetNumberOfComponents());
@@ -598,14 +633,27 @@ int vtkFisheyeSliceFilter::RequestData(
     }
   }
 
+  // The output arrays' value ranges (vtkFisheyeArrayRange), from the rows as they are written;
+  // in Slice in Volume mode, where most of the volume is copied, from a pass at the end.
+  std::vector<vtkFisheyeArrayRange> ranges(outArrays.size());
+  for (size_t a = 0; a < outArrays.size(); ++a)
+  {
+    ranges[a].Initialize(outArrays[a]->GetDataType(), outArrays[a]->GetNumberOfComponents());
+  }
+  const std::vector<vtkFisheyeArrayRange> emptyRanges = ranges;
+  std::mutex rangesMutex;
+
   // Volume mode works in groups of slices so that progress is reported from this thread.
   const int group = numSlices > 1 ? std::max(1, numSlices / 20) : 1;
   const int nv = frame.GetNumberOfV();
   std::vector<vtkFisheyeSliceResampler> parallel, sequential;
+  std::vector<size_t> parallelArray, sequentialArray; // each job's output array
   for (int k0 = 0; k0 < numSlices; k0 += group)
   {
     parallel.clear();
     sequential.clear();
+    parallelArray.clear();
+    sequentialArray.clear();
     for (int k = k0; k < std::min(numSlices, k0 + group); ++k)
     {
       const vtkFisheyeSliceResampler::Slice inSlice = MakeSlice(ext, frame, firstSlice + k);
@@ -621,9 +669,11 @@ int vtkFisheyeSliceFilter::RequestData(
           return 0;
         }
         (r.IsThreadSafe() ? parallel : sequential).push_back(r);
+        (r.IsThreadSafe() ? parallelArray : sequentialArray).push_back(a);
       }
     }
-    const auto resampleRows = [&](const std::vector<vtkFisheyeSliceResampler>& jobs, int threads)
+    const auto resampleRows = [&](const std::vector<vtkFisheyeSliceResampler>& jobs,
+                                const std::vector<size_t>& jobArray, int threads)
     {
       if (jobs.empty())
       {
@@ -634,18 +684,28 @@ int vtkFisheyeSliceFilter::RequestData(
         [&](vtkIdType begin, vtkIdType end)
         {
           std::vector<float> positions(2 * static_cast<size_t>(frame.GetNumberOfU()));
+          std::vector<vtkFisheyeArrayRange> blockRanges = emptyRanges;
           for (vtkIdType row = begin; row < end; ++row)
           {
             grid.ComputeRow(static_cast<int>(row), positions.data());
-            for (const vtkFisheyeSliceResampler& job : jobs)
+            for (size_t j = 0; j < jobs.size(); ++j)
             {
-              job.ResampleRow(static_cast<int>(row), positions.data());
+              jobs[j].ResampleRow(static_cast<int>(row), positions.data());
+              if (!sliceInVolume)
+              {
+                jobs[j].AddRowToRange(static_cast<int>(row), blockRanges[jobArray[j]]);
+              }
             }
+          }
+          const std::lock_guard<std::mutex> lock(rangesMutex);
+          for (size_t a = 0; a < ranges.size(); ++a)
+          {
+            ranges[a].Merge(blockRanges[a]);
           }
         });
     };
-    resampleRows(parallel, this->NumberOfThreads);
-    resampleRows(sequential, 1);
+    resampleRows(parallel, parallelArray, this->NumberOfThreads);
+    resampleRows(sequential, sequentialArray, 1);
     if (numSlices > 1)
     {
       this->UpdateProgress(static_cast<double>(std::min(numSlices, k0 + group)) / numSlices);
@@ -663,6 +723,27 @@ int vtkFisheyeSliceFilter::RequestData(
       }
     }
   }
+  // The range caches, after the arrays' last write and Modified().
+  for (size_t a = 0; a < outArrays.size(); ++a)
+  {
+    if (sliceInVolume)
+    {
+      ranges[a] = vtkFisheyeArrayRange::Compute(outArrays[a], this->NumberOfThreads);
+    }
+    ranges[a].Store(outArrays[a]);
+  }
+
+  // Keep this update's arrays, and the previous update's ones it could not reuse (a view may
+  // still show them; they are free again once it shows these).
+  for (size_t c = 0; c < numCurrent; ++c)
+  {
+    if (candidates[c])
+    {
+      this->OutputArrays->Spare.push_back(std::move(candidates[c]));
+    }
+  }
+  this->OutputArrays->Current = outArrays;
+
   if (sliceInVolumeState)
   {
     for (SliceInVolumeState::Entry& entry : sliceInVolumeState->Entries)
@@ -706,6 +787,8 @@ void vtkFisheyeSliceFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "InnerRadiusDefault: " << this->InnerRadiusDefault[0] << "\n";
   os << indent << "WarnedCellData: " << this->WarnedCellData << "\n";
   os << indent << "WarnedDirection: " << this->WarnedDirection << "\n";
+  os << indent << "OutputArrays: " << this->OutputArrays->Current.size() << " current, "
+     << this->OutputArrays->Spare.size() << " spare (kept for reuse)\n";
   if (this->SliceInVolume)
   {
     os << indent << "SliceInVolume: " << this->SliceInVolume->Entries.size()

@@ -31,6 +31,15 @@
  * attributes stay active; cell data is dropped (with a warning once). Invalid lens settings
  * give an error naming the property and the unwarped slice or volume. The input is never
  * modified.
+ *
+ * For interactive use (ParaView re-reads every output after every update) the warped arrays
+ * carry their value ranges in VTK's range caches (vtkFisheyeArrayRange: per component, finite,
+ * and L2 norm, as vtkDataArray::GetRange() and GetFiniteRange() would compute them), gathered
+ * while the rows are written; and output arrays are recycled: the filter keeps the arrays of
+ * its last two updates and rewrites one only when nothing else references it (a view's
+ * representation holding the previous output keeps that one untouched), so that steady lens
+ * moves allocate nothing. Pass-through outputs (LensEnabled off, invalid lens) are the input's
+ * arrays, untouched, and release the kept ones.
  */
 
 #ifndef vtkFisheyeSliceFilter_h
@@ -224,6 +233,10 @@ protected:
   // Slice in Volume: what the output arrays hold, so that a lens move can rewrite one slice.
   struct SliceInVolumeState;
   std::unique_ptr<SliceInVolumeState> SliceInVolume;
+
+  // The arrays the filter wrote in its last updates, reused when nothing else holds them.
+  struct OutputArrayPool;
+  std::unique_ptr<OutputArrayPool> OutputArrays;
 
 private:
   vtkFisheyeSliceFilter(const vtkFisheyeSliceFilter&) = delete;

@@ -1,6 +1,7 @@
 #include "vtkFisheyeSliceResampler.h"
 
 #include "vtkDataArray.h"
+#include "vtkFisheyeArrayRange.h"
 #include "vtkFisheyeSimd.h"
 
 #include <algorithm>
@@ -596,4 +597,19 @@ void vtkFisheyeSliceResampler::ResampleRow(int row, const float* positions) cons
         a, this->In, this->Out, row, positions);
       break;
   }
+}
+
+//------------------------------------------------------------------------------
+void vtkFisheyeSliceResampler::AddRowToRange(int row, vtkFisheyeArrayRange& range) const
+{
+  if (!this->Typed)
+  {
+    range.Invalidate();
+    return;
+  }
+  const vtkIdType first = this->Out.Offset + row * this->Out.StrideV;
+  const vtkIdType valueBytes = this->Output->GetDataTypeSize();
+  range.AddTuples(
+    static_cast<const char*>(this->OutPointer) + first * this->Components * valueBytes,
+    this->Out.NumberOfU, this->Out.StrideU * this->Components);
 }

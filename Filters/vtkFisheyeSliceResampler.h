@@ -25,6 +25,7 @@
 #include "vtkType.h"                  // for vtkIdType
 
 class vtkDataArray;
+class vtkFisheyeArrayRange;
 
 class FISHEYELENSFILTERS_EXPORT vtkFisheyeSliceResampler
 {
@@ -59,6 +60,13 @@ public:
    * Fill output row `row` from the row's positions (2 floats per sample, u fastest).
    */
   void ResampleRow(int row, const float* positions) const;
+
+  /**
+   * Add output row `row`'s values (as ResampleRow() wrote them) to `range` (initialised for the
+   * output's type and components); for arrays without the standard memory layout `range` is
+   * marked invalid instead.
+   */
+  void AddRowToRange(int row, vtkFisheyeArrayRange& range) const;
 
   /**
    * Whether ResampleRow() may run on different rows concurrently (typed AOS path).

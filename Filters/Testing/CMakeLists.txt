@@ -3,6 +3,7 @@ set(fisheye_filter_tests
   TestFisheyeLensGeometry
   TestFisheyeDisplacementGrid
   TestFisheyeSliceFilter
+  TestFisheyeOutputArrays
   TestFisheyeBadInput
   TestFisheyeDataBaseline
   TestFisheyeSimd

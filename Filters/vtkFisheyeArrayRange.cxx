@@ -1,0 +1,388 @@
+#include "vtkFisheyeArrayRange.h"
+
+#include "vtkDataArray.h"
+#include "vtkFisheyeParallel.h"
+#include "vtkFisheyeSimd.h"
+#include "vtkInformation.h"
+#include "vtkInformationDoubleVectorKey.h"
+#include "vtkInformationInformationVectorKey.h"
+#include "vtkInformationVector.h"
+#include "vtkNew.h"
+#include "vtkTypeTraits.h"
+
+#include <cmath>
+#include <limits>
+#include <mutex>
+#include <type_traits>
+
+#if defined(__GNUC__) && defined(__x86_64__)
+#define FISHEYE_RANGE_X86_SIMD 1
+#else
+#define FISHEYE_RANGE_X86_SIMD 0
+#endif
+
+namespace
+{
+// VTK's comparisons (vtkMathUtilities::UpdateRange, vtkDataArrayPrivate's detail::min/max):
+// a NaN value never replaces an extreme.
+template <typename T>
+inline T Lower(T extreme, T value)
+{
+  return value < extreme ? value : extreme;
+}
+
+template <typename T>
+inline T Higher(T extreme, T value)
+{
+  return value > extreme ? value : extreme;
+}
+
+template <typename T>
+inline bool IsInfinite(T value)
+{
+  if constexpr (std::numeric_limits<T>::has_infinity)
+  {
+    return std::isinf(value);
+  }
+  else
+  {
+    (void)value;
+    return false;
+  }
+}
+
+// Extremes of one component, `count` values `stride` apart, in lanes that the compiler turns
+// into vector minimum / maximum instructions (no reduction to reassociate: each lane is its own
+// chain, folded at the end). out = (min, max, finite min, finite max).
+template <typename T>
+inline __attribute__((always_inline)) void SingleComponent(
+  const T* p, vtkIdType count, vtkIdType stride, T out[4])
+{
+  constexpr bool floating = std::numeric_limits<T>::has_infinity;
+  constexpr int lanes = static_cast<int>(64 / sizeof(T));
+  const T inf = floating ? std::numeric_limits<T>::infinity() : T(0);
+  T lo[lanes], hi[lanes], flo[lanes], fhi[lanes];
+  for (int l = 0; l < lanes; ++l)
+  {
+    lo[l] = flo[l] = vtkTypeTraits<T>::Max();
+    hi[l] = fhi[l] = vtkTypeTraits<T>::Min();
+  }
+  vtkIdType i = 0;
+  if (stride == 1)
+  {
+    for (; i + lanes <= count; i += lanes)
+    {
+      for (int l = 0; l < lanes; ++l)
+      {
+        const T v = p[i + l];
+        lo[l] = Lower(lo[l], v);
+        hi[l] = Higher(hi[l], v);
+        if (floating)
+        {
+          flo[l] = (v < flo[l] && v > -inf) ? v : flo[l];
+          fhi[l] = (v > fhi[l] && v < inf) ? v : fhi[l];
+        }
+      }
+    }
+  }
+  for (; i < count; ++i)
+  {
+    const T v = p[i * stride];
+    lo[0] = Lower(lo[0], v);
+    hi[0] = Higher(hi[0], v);
+    if (floating)
+    {
+      flo[0] = (v < flo[0] && v > -inf) ? v : flo[0];
+      fhi[0] = (v > fhi[0] && v < inf) ? v : fhi[0];
+    }
+  }
+  for (int l = 1; l < lanes; ++l)
+  {
+    lo[0] = Lower(lo[0], lo[l]);
+    hi[0] = Higher(hi[0], hi[l]);
+    flo[0] = Lower(flo[0], flo[l]);
+    fhi[0] = Higher(fhi[0], fhi[l]);
+  }
+  out[0] = lo[0];
+  out[1] = hi[0];
+  out[2] = floating ? flo[0] : lo[0];
+  out[3] = floating ? fhi[0] : hi[0];
+}
+
+template <typename T>
+void SingleComponentBaseline(const T* p, vtkIdType count, vtkIdType stride, T out[4])
+{
+  SingleComponent(p, count, stride, out);
+}
+
+#if FISHEYE_RANGE_X86_SIMD
+template <typename T>
+__attribute__((target("avx2"))) void SingleComponentAVX2(
+  const T* p, vtkIdType count, vtkIdType stride, T out[4])
+{
+  SingleComponent(p, count, stride, out);
+}
+#endif
+} // namespace
+
+// Adds values of type T to an accumulator (friend of vtkFisheyeArrayRange).
+template <typename T>
+struct vtkFisheyeArrayRangeAdd
+{
+  static void Run(vtkFisheyeArrayRange& r, const T* p, vtkIdType count, vtkIdType stride)
+  {
+    const int nc = r.Components;
+    r.Tuples += count;
+    if (nc == 1)
+    {
+      T e[4];
+#if FISHEYE_RANGE_X86_SIMD
+      if (vtkFisheyeSimd::GetLevel() >= vtkFisheyeSimd::AVX2)
+      {
+        SingleComponentAVX2(p, count, stride, e);
+      }
+      else
+#endif
+      {
+        SingleComponentBaseline(p, count, stride, e);
+      }
+      Fold(r.Ranges.data(), e[0], e[1]);
+      Fold(r.FiniteRanges.data(), e[2], e[3]);
+      return;
+    }
+    // Several components: per component, and the squared norm.
+    constexpr int maxLocal = 16;
+    T lo[maxLocal], hi[maxLocal], flo[maxLocal], fhi[maxLocal];
+    const int local = nc < maxLocal ? nc : maxLocal;
+    for (int c = 0; c < local; ++c)
+    {
+      lo[c] = flo[c] = vtkTypeTraits<T>::Max();
+      hi[c] = fhi[c] = vtkTypeTraits<T>::Min();
+    }
+    double* n2 = r.Norm2;
+    double* fn2 = r.FiniteNorm2;
+    for (vtkIdType i = 0; i < count; ++i)
+    {
+      const T* t = p + i * stride;
+      double s = 0.0; // VTK sums the squares in double whatever the type
+      for (int c = 0; c < nc; ++c)
+      {
+        const T v = t[c];
+        const double d = static_cast<double>(v);
+        s += d * d;
+        if (c < local)
+        {
+          lo[c] = Lower(lo[c], v);
+          hi[c] = Higher(hi[c], v);
+          if (!IsInfinite(v))
+          {
+            flo[c] = Lower(flo[c], v);
+            fhi[c] = Higher(fhi[c], v);
+          }
+        }
+        else
+        {
+          // Beyond the local lanes (more than 16 components): straight into the doubles.
+          T one[1] = { v };
+          T ext[4];
+          SingleComponentBaseline(one, 1, 1, ext);
+          Fold(r.Ranges.data() + 2 * c, ext[0], ext[1]);
+          Fold(r.FiniteRanges.data() + 2 * c, ext[2], ext[3]);
+        }
+      }
+      // vtkDataArrayPrivate's detail::min / max: (s <= min ? s : min), (s > max ? s : max).
+      n2[0] = s <= n2[0] ? s : n2[0];
+      n2[1] = s > n2[1] ? s : n2[1];
+      if (!IsInfinite(s))
+      {
+        fn2[0] = s <= fn2[0] ? s : fn2[0];
+        fn2[1] = s > fn2[1] ? s : fn2[1];
+      }
+    }
+    for (int c = 0; c < local; ++c)
+    {
+      Fold(r.Ranges.data() + 2 * c, lo[c], hi[c]);
+      Fold(r.FiniteRanges.data() + 2 * c, flo[c], fhi[c]);
+    }
+  }
+
+  // Extremes in T into extremes in double (exact or monotonic conversions).
+  static void Fold(double* range, T lo, T hi)
+  {
+    range[0] = Lower(range[0], static_cast<double>(lo));
+    range[1] = Higher(range[1], static_cast<double>(hi));
+  }
+};
+
+//------------------------------------------------------------------------------
+void vtkFisheyeArrayRange::Initialize(int dataType, int components)
+{
+  this->DataType = dataType;
+  this->Components = components > 0 ? components : 0;
+  this->Valid = false;
+  this->Ranges.clear();
+  this->FiniteRanges.clear();
+  double lo = 0.0, hi = 0.0;
+  switch (dataType)
+  {
+    vtkTemplateMacro(lo = static_cast<double>(vtkTypeTraits<VTK_TT>::Max());
+                     hi = static_cast<double>(vtkTypeTraits<VTK_TT>::Min()); this->Valid = true);
+    default:
+      break;
+  }
+  if (this->Components == 0)
+  {
+    this->Valid = false;
+  }
+  for (int c = 0; c < this->Components; ++c)
+  {
+    this->Ranges.push_back(lo);
+    this->Ranges.push_back(hi);
+    this->FiniteRanges.push_back(lo);
+    this->FiniteRanges.push_back(hi);
+  }
+  this->Norm2[0] = this->FiniteNorm2[0] = vtkTypeTraits<double>::Max();
+  this->Norm2[1] = this->FiniteNorm2[1] = vtkTypeTraits<double>::Min();
+  this->Tuples = 0;
+}
+
+//------------------------------------------------------------------------------
+void vtkFisheyeArrayRange::AddTuples(const void* values, vtkIdType count, vtkIdType stride)
+{
+  if (!this->Valid || count <= 0)
+  {
+    return;
+  }
+  switch (this->DataType)
+  {
+    vtkTemplateMacro(vtkFisheyeArrayRangeAdd<VTK_TT>::Run(
+      *this, static_cast<const VTK_TT*>(values), count, stride));
+    default:
+      this->Valid = false;
+      break;
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkFisheyeArrayRange::Merge(const vtkFisheyeArrayRange& other)
+{
+  if (other.DataType != this->DataType || other.Components != this->Components)
+  {
+    this->Valid = false;
+    return;
+  }
+  this->Valid = this->Valid && other.Valid;
+  this->Tuples += other.Tuples;
+  for (size_t i = 0; i < this->Ranges.size(); i += 2)
+  {
+    this->Ranges[i] = Lower(this->Ranges[i], other.Ranges[i]);
+    this->Ranges[i + 1] = Higher(this->Ranges[i + 1], other.Ranges[i + 1]);
+    this->FiniteRanges[i] = Lower(this->FiniteRanges[i], other.FiniteRanges[i]);
+    this->FiniteRanges[i + 1] = Higher(this->FiniteRanges[i + 1], other.FiniteRanges[i + 1]);
+  }
+  this->Norm2[0] = Lower(this->Norm2[0], other.Norm2[0]);
+  this->Norm2[1] = Higher(this->Norm2[1], other.Norm2[1]);
+  this->FiniteNorm2[0] = Lower(this->FiniteNorm2[0], other.FiniteNorm2[0]);
+  this->FiniteNorm2[1] = Higher(this->FiniteNorm2[1], other.FiniteNorm2[1]);
+}
+
+//------------------------------------------------------------------------------
+void vtkFisheyeArrayRange::GetRange(int component, double range[2]) const
+{
+  if (component < 0 && this->Components == 1)
+  {
+    component = 0;
+  }
+  if (component < 0)
+  {
+    range[0] = this->Tuples ? std::sqrt(this->Norm2[0]) : this->Norm2[0];
+    range[1] = this->Tuples ? std::sqrt(this->Norm2[1]) : this->Norm2[1];
+  }
+  else if (component < this->Components)
+  {
+    range[0] = this->Ranges[2 * component];
+    range[1] = this->Ranges[2 * component + 1];
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkFisheyeArrayRange::GetFiniteRange(int component, double range[2]) const
+{
+  if (component < 0 && this->Components == 1)
+  {
+    component = 0;
+  }
+  if (component < 0)
+  {
+    range[0] = this->Tuples ? std::sqrt(this->FiniteNorm2[0]) : this->FiniteNorm2[0];
+    range[1] = this->Tuples ? std::sqrt(this->FiniteNorm2[1]) : this->FiniteNorm2[1];
+  }
+  else if (component < this->Components)
+  {
+    range[0] = this->FiniteRanges[2 * component];
+    range[1] = this->FiniteRanges[2 * component + 1];
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkFisheyeArrayRange::Store(vtkDataArray* array) const
+{
+  if (!this->Valid || this->Tuples == 0 || !array || array->GetDataType() != this->DataType ||
+    array->GetNumberOfComponents() != this->Components)
+  {
+    return;
+  }
+  vtkInformation* info = array->GetInformation();
+  const auto perComponent = [&](vtkInformationInformationVectorKey* key, bool finite)
+  {
+    vtkNew<vtkInformationVector> components;
+    components->SetNumberOfInformationObjects(this->Components);
+    for (int c = 0; c < this->Components; ++c)
+    {
+      double range[2];
+      finite ? this->GetFiniteRange(c, range) : this->GetRange(c, range);
+      components->GetInformationObject(c)->Set(vtkDataArray::COMPONENT_RANGE(), range, 2);
+    }
+    info->Set(key, components);
+  };
+  perComponent(vtkAbstractArray::PER_COMPONENT(), false);
+  perComponent(vtkAbstractArray::PER_FINITE_COMPONENT(), true);
+  if (this->Components > 1)
+  {
+    double range[2];
+    this->GetRange(-1, range);
+    info->Set(vtkDataArray::L2_NORM_RANGE(), range, 2);
+    this->GetFiniteRange(-1, range);
+    info->Set(vtkDataArray::L2_NORM_FINITE_RANGE(), range, 2);
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkFisheyeArrayRange vtkFisheyeArrayRange::Compute(vtkDataArray* array, int threads)
+{
+  vtkFisheyeArrayRange result;
+  if (!array)
+  {
+    return result;
+  }
+  const int nc = array->GetNumberOfComponents();
+  result.Initialize(array->GetDataType(), nc);
+  if (!array->HasStandardMemoryLayout())
+  {
+    result.Invalidate();
+    return result;
+  }
+  const char* base = static_cast<const char*>(array->GetVoidPointer(0));
+  const vtkIdType tupleBytes = static_cast<vtkIdType>(array->GetDataTypeSize()) * nc;
+  std::mutex mutex;
+  vtkFisheyeParallel::For(0, array->GetNumberOfTuples(), threads, 65536,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      vtkFisheyeArrayRange block;
+      block.Initialize(result.DataType, nc);
+      block.AddTuples(base + begin * tupleBytes, end - begin, nc);
+      const std::lock_guard<std::mutex> lock(mutex);
+      result.Merge(block);
+    });
+  return result;
+}
