@@ -48,3 +48,18 @@ if (BUILD_TESTING)
     TIMEOUT 300
     FAIL_REGULAR_EXPRESSION "RESULT: FAILED;ERROR: In;FAILED: ")
 endif ()
+
+# fisheye_view_benchmark.py: a lens move as the user sees it (pvpython, Render View and
+# Orthographic Slice View; see README.md). Run by hand for timings; ctest only checks that it
+# runs and prints its tables (tiny sizes; needs an X display, as the rendering tests do).
+if (BUILD_TESTING AND TARGET ParaView::pvpython AND TARGET FisheyeLens)
+  add_test(NAME FisheyeViewBenchmarkSmoke
+    COMMAND "$<TARGET_FILE:ParaView::pvpython>" --dr
+      "${CMAKE_CURRENT_SOURCE_DIR}/fisheye_view_benchmark.py"
+      --plugin "$<TARGET_FILE:FisheyeLens>" --smoke)
+  set_tests_properties(FisheyeViewBenchmarkSmoke PROPERTIES
+    LABELS "FisheyeLens;Benchmark;Rendering"
+    TIMEOUT 300
+    PASS_REGULAR_EXPRESSION "RESULT: OK"
+    FAIL_REGULAR_EXPRESSION "RESULT: FAILED;FAILED: ;Traceback")
+endif ()

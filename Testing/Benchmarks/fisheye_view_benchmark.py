@@ -1,0 +1,387 @@
+"""fisheye_view_benchmark: a lens move as the user sees it in ParaView (issue 10, "Fluid").
+
+Run with pvpython under an X server (Xvfb: Mesa llvmpipe), in one process:
+
+    xvfb-run -a -s "-screen 0 1280x1024x24" pvpython --dr fisheye_view_benchmark.py \
+        --plugin BUILD/lib/paraview-5.11/plugins/FisheyeLens/FisheyeLens.so [options]
+
+Render View (1024 x 1024 by default), Slice representation, the XZ slice (y index 1) of an
+N x 3 x N volume, for each size N and type (uint16, float32); ms per step, median of --moves:
+  slice     ParaView's own slice change: the volume shown as Slice (XZ Plane), its Slice
+            property changed (0, 1, 2, 1, ...) + Render;
+  camera    camera-only re-render: the lens output shown, the camera panned by half a pixel;
+  lens      a lens move: FisheyeSliceFilter's Center changed by a few pixels + Render;
+  update    the same move with UpdatePipeline() only (no Render; the view renders untimed
+            between moves), to tell the pipeline's share from the rendering's;
+and the ratios lens / slice and lens / camera. The Orthographic Slice View (OutputMode "Slice in
+Volume", a --osv-size volume): a lens move + Render against the view's own SlicePosition change
++ Render. Memory: RSS growth over --memory-moves lens moves + Render (Render View, a
+--memory-size slice).
+
+Prints Markdown tables on stdout and "RESULT: OK" last when every step produced the expected
+output (the lens output's extent and scalars); there are no timing assertions.
+"""
+
+import argparse
+import os
+import platform
+import statistics
+import sys
+import time
+
+import numpy as np
+from paraview import simple
+from paraview import servermanager
+from vtkmodules.util.numpy_support import numpy_to_vtk
+from vtkmodules.vtkCommonDataModel import vtkImageData
+
+_failures = []
+STEPS = ("slice", "camera", "lens", "update")
+
+
+def check(condition, message):
+    if not condition:
+        print("FAILED: " + message)
+        _failures.append(message)
+    return condition
+
+
+def log(message):
+    print(message, file=sys.stderr, flush=True)
+
+
+def rss_mib():
+    with open("/proc/self/status") as handle:
+        for line in handle:
+            if line.startswith("VmRSS:"):
+                return int(line.split()[1]) / 1024.0
+    return float("nan")
+
+
+def make_volume(nx, ny, nz, dtype, spacing=1.0):
+    """A smooth, deterministic CT-like volume (grey levels 2000-34000) as vtkImageData."""
+    x = np.arange(nx, dtype=np.float32)
+    z = np.arange(nz, dtype=np.float32)
+    rows = []
+    for j in range(ny):
+        fx = np.sin(x * (0.031 + 0.002 * j))[np.newaxis, :]
+        fz = np.cos(z * 0.047)[:, np.newaxis]
+        plane = 18000.0 + 9000.0 * fx * fz + 5000.0 * np.sin((x[np.newaxis, :] + 2 * z[:, np.newaxis]) * 0.0113)
+        rows.append(plane)  # [z, x]
+    data = np.stack(rows, axis=1)  # [z, y, x]: x fastest, as VTK stores points
+    data = data.astype(np.uint16) if dtype == "uint16" else data.astype(np.float32)
+    image = vtkImageData()
+    image.SetDimensions(nx, ny, nz)
+    image.SetSpacing(spacing, spacing, spacing)
+    image.SetOrigin(0.0, 0.0, 0.0)
+    array = numpy_to_vtk(data.reshape(-1), deep=1)
+    array.SetName("ImageScalars")
+    image.GetPointData().SetScalars(array)
+    return image
+
+
+def producer(image):
+    source = simple.PVTrivialProducer()
+    source.GetClientSideObject().SetOutput(image)
+    source.UpdatePipeline()
+    return source
+
+
+def median_ms(samples):
+    return 1000.0 * statistics.median(samples) if samples else float("nan")
+
+
+def lens_offsets(moves):
+    """Triangle wave of (3, 2) px steps up to (30, 20) px from the centre."""
+    offsets = []
+    for k in range(moves):
+        t = k % 20
+        t = t if t <= 10 else 20 - t
+        offsets.append((3.0 * t, 2.0 * t))
+    return offsets
+
+
+def set_camera_xz(view, center, half_height):
+    simple.Render(view)
+    camera = view.GetActiveCamera()
+    camera.SetFocalPoint(center[0], center[1], center[2])
+    camera.SetPosition(center[0], center[1] - 10000.0, center[2])
+    camera.SetViewUp(0.0, 0.0, 1.0)
+    view.CameraParallelProjection = 1
+    view.CameraParallelScale = half_height
+    simple.Render(view)
+
+
+def color_fixed(display, view, array="ImageScalars"):
+    simple.ColorBy(display, ("POINTS", array))
+    lut = simple.GetColorTransferFunction(array)
+    lut.ApplyPreset("Grayscale", True)
+    lut.AutomaticRescaleRangeMode = "Never"
+    lut.RescaleTransferFunction(2000.0, 34000.0)
+    display.SetScalarBarVisibility(view, False)
+
+
+def lens_output_ok(lens, extent, label):
+    image = lens.GetClientSideObject().GetOutputDataObject(0)
+    scalars = image.GetPointData().GetScalars() if image else None
+    return check(image is not None and list(image.GetExtent()) == list(extent) and
+                 scalars is not None and scalars.GetNumberOfTuples() == image.GetNumberOfPoints(),
+                 "%s: lens output extent %s (expected %s)" %
+                 (label, image.GetExtent() if image else None, extent))
+
+
+def render_view_case(view, n, dtype, moves, FisheyeSliceFilter, steps=STEPS):
+    """One size and type in the Render View: dict of medians (ms; NaN for steps not run)."""
+    log("render view: %d x 3 x %d %s" % (n, n, dtype))
+    volume = producer(make_volume(n, 3, n, dtype))
+    center = [0.5 * (n - 1), 1.0, 0.5 * (n - 1)]
+    warmup = 2
+
+    # (a) ParaView's own slice change.
+    shown = simple.Show(volume, view)
+    shown.SetRepresentationType("Slice")
+    shown.SliceMode = "XZ Plane"
+    shown.Slice = 1
+    color_fixed(shown, view)
+    set_camera_xz(view, center, 0.5 * n)
+    slices = [0, 1, 2, 1]
+    samples = []
+    for k in range(warmup + moves if "slice" in steps else 0):
+        t0 = time.perf_counter()
+        shown.Slice = slices[k % 4]
+        simple.Render(view)
+        if k >= warmup:
+            samples.append(time.perf_counter() - t0)
+    result = {"slice": median_ms(samples)}
+    simple.Hide(volume, view)
+
+    # The lens, shown as Slice.
+    lens = FisheyeSliceFilter(Input=volume, SliceOrientation="XZ")
+    lens.SliceIndex = 1
+    lens.Center = center
+    display = simple.Show(lens, view)
+    display.SetRepresentationType("Slice")
+    color_fixed(display, view)
+    set_camera_xz(view, center, 0.5 * n)
+    extent = [0, n - 1, 1, 1, 0, n - 1]
+    lens_output_ok(lens, extent, "%d %s" % (n, dtype))
+
+    # (b) camera only: pan by half a pixel, back and forth.
+    camera = view.GetActiveCamera()
+    half_pixel = 0.5 * (2.0 * view.CameraParallelScale) / view.ViewSize[1]
+    samples = []
+    for k in range(warmup + moves if "camera" in steps else 0):
+        dx = half_pixel if k % 2 == 0 else -half_pixel
+        t0 = time.perf_counter()
+        fp = camera.GetFocalPoint()
+        pos = camera.GetPosition()
+        camera.SetFocalPoint(fp[0] + dx, fp[1], fp[2])
+        camera.SetPosition(pos[0] + dx, pos[1], pos[2])
+        simple.Render(view)
+        if k >= warmup:
+            samples.append(time.perf_counter() - t0)
+    result["camera"] = median_ms(samples)
+
+    # (c) lens move + Render; (d) lens move + UpdatePipeline only.
+    offsets = lens_offsets(warmup + moves)
+    for key, render in (("lens", True), ("update", False)):
+        if key not in steps:
+            result[key] = float("nan")
+            continue
+        samples = []
+        for k, (du, dv) in enumerate(offsets):
+            t0 = time.perf_counter()
+            lens.Center = [center[0] + du, center[1], center[2] + dv]
+            if render:
+                simple.Render(view)
+            else:
+                lens.UpdatePipeline()
+            if k >= warmup:
+                samples.append(time.perf_counter() - t0)
+            if not render:
+                simple.Render(view)
+        result[key] = median_ms(samples)
+    lens_output_ok(lens, extent, "%d %s after moves" % (n, dtype))
+
+    simple.Delete(lens)
+    simple.Delete(volume)
+    return result
+
+
+def osv_case(size, moves, FisheyeSliceFilter):
+    """The Orthographic Slice View: lens move vs the view's own SlicePosition change."""
+    nx, ny, nz = size
+    log("orthographic slice view: %d x %d x %d uint16" % (nx, ny, nz))
+    view = simple.CreateView("OrthographicSliceView")
+    view.ViewSize = [1024, 1024]
+    volume = producer(make_volume(nx, ny, nz, "uint16"))
+    j = ny // 2
+    center = [0.5 * (nx - 1), float(j), 0.5 * (nz - 1)]
+    warmup = 2
+
+    shown = simple.Show(volume, view)
+    color_fixed(shown, view)
+    view.SlicePosition = center
+    simple.Render(view)
+    samples = []
+    steps = [0, 1, 0, -1]
+    for k in range(warmup + moves):
+        t0 = time.perf_counter()
+        view.SlicePosition = [center[0], float(j + steps[k % 4]), center[2]]
+        simple.Render(view)
+        if k >= warmup:
+            samples.append(time.perf_counter() - t0)
+    result = {"slice": median_ms(samples)}
+    simple.Hide(volume, view)
+
+    lens = FisheyeSliceFilter(Input=volume, SliceOrientation="XZ", OutputMode="Slice in Volume")
+    lens.SliceIndex = j
+    lens.Center = center
+    display = simple.Show(lens, view)
+    color_fixed(display, view)
+    view.SlicePosition = center
+    simple.Render(view)
+    lens_output_ok(lens, [0, nx - 1, 0, ny - 1, 0, nz - 1], "osv")
+    samples = []
+    for k, (du, dv) in enumerate(lens_offsets(warmup + moves)):
+        t0 = time.perf_counter()
+        lens.Center = [center[0] + du, center[1], center[2] + dv]
+        simple.Render(view)
+        if k >= warmup:
+            samples.append(time.perf_counter() - t0)
+    result["lens"] = median_ms(samples)
+    lens_output_ok(lens, [0, nx - 1, 0, ny - 1, 0, nz - 1], "osv after moves")
+    simple.Delete(lens)
+    simple.Delete(volume)
+    simple.Delete(view)
+    return result
+
+
+def memory_case(view, n, moves, FisheyeSliceFilter):
+    """RSS before and after `moves` lens moves + Render (after 100 warm-up moves)."""
+    log("memory: %d lens moves at %d x 3 x %d uint16" % (moves, n, n))
+    volume = producer(make_volume(n, 3, n, "uint16"))
+    center = [0.5 * (n - 1), 1.0, 0.5 * (n - 1)]
+    lens = FisheyeSliceFilter(Input=volume, SliceOrientation="XZ")
+    lens.SliceIndex = 1
+    lens.Center = center
+    display = simple.Show(lens, view)
+    display.SetRepresentationType("Slice")
+    color_fixed(display, view)
+    set_camera_xz(view, center, 0.5 * n)
+    offsets = lens_offsets(20)
+    warmup = min(100, moves)
+    for k in range(warmup):
+        du, dv = offsets[k % 20]
+        lens.Center = [center[0] + du, center[1], center[2] + dv]
+        simple.Render(view)
+    before = rss_mib()
+    t0 = time.perf_counter()
+    for k in range(moves):
+        du, dv = offsets[k % 20]
+        lens.Center = [center[0] + du, center[1], center[2] + dv]
+        simple.Render(view)
+    seconds = time.perf_counter() - t0
+    after = rss_mib()
+    lens_output_ok(lens, [0, n - 1, 1, 1, 0, n - 1], "memory")
+    simple.Delete(lens)
+    simple.Delete(volume)
+    return {"before": before, "after": after, "moves": moves, "ms": 1000.0 * seconds / max(1, moves)}
+
+
+def parse_list(text, kind=str):
+    return [kind(item) for item in text.split(",") if item]
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--plugin", required=True, help="path of FisheyeLens.so")
+    parser.add_argument("--sizes", default="1024,2048,4096", help="slice sizes N (N x 3 x N)")
+    parser.add_argument("--types", default="uint16,float32", help="uint16,float32")
+    parser.add_argument("--moves", type=int, default=20, help="timed steps per measurement")
+    parser.add_argument("--view-size", type=int, default=1024, help="Render View side (px)")
+    parser.add_argument("--osv-size", default="256,40,256", help="OSV volume (nx,ny,nz)")
+    parser.add_argument("--no-osv", action="store_true", help="skip the Orthographic Slice View")
+    parser.add_argument("--memory-moves", type=int, default=10000, help="lens moves for RSS")
+    parser.add_argument("--memory-size", type=int, default=512, help="slice size N for RSS")
+    parser.add_argument("--no-memory", action="store_true", help="skip the RSS measurement")
+    parser.add_argument("--steps", default=",".join(STEPS),
+                        help="Render View steps to time (for profiling one): " + ",".join(STEPS))
+    parser.add_argument("--smoke", action="store_true",
+                        help="tiny sizes, 3 moves, 50 memory moves (what ctest runs)")
+    args = parser.parse_args(argv)
+    if args.smoke:
+        args.sizes, args.moves, args.osv_size = "64", 3, "32,8,32"
+        args.memory_moves, args.memory_size = 50, 64
+
+    if not hasattr(simple, "FisheyeSliceFilter"):
+        simple.LoadPlugin(args.plugin, remote=False, ns=vars(simple))
+    FisheyeSliceFilter = simple.FisheyeSliceFilter
+
+    load = os.getloadavg()
+    cpu = platform.processor() or platform.machine()
+    try:
+        with open("/proc/cpuinfo") as handle:
+            cpu = next(l.split(":", 1)[1].strip() for l in handle if l.startswith("model name"))
+    except (OSError, StopIteration):
+        pass
+    print("# fisheye_view_benchmark")
+    print("")
+    print("ParaView %s.%s, %s, %d cores, load average %.2f %.2f %.2f at start; Render View %d x %d"
+          % (servermanager.vtkSMProxyManager.GetVersionMajor(),
+             servermanager.vtkSMProxyManager.GetVersionMinor(), cpu, os.cpu_count(),
+             load[0], load[1], load[2], args.view_size, args.view_size))
+    print("")
+
+    view = simple.CreateView("RenderView")
+    view.ViewSize = [args.view_size, args.view_size]
+    view.OrientationAxesVisibility = 0
+    view.InteractionMode = "2D"
+
+    rows = []
+    for dtype in parse_list(args.types):
+        for n in parse_list(args.sizes, int):
+            rows.append((dtype, n, render_view_case(view, n, dtype, args.moves, FisheyeSliceFilter,
+                                                    parse_list(args.steps))))
+    print("ms per step, median of %d (Render View, Slice representation, XZ slice of N x 3 x N):"
+          % args.moves)
+    print("")
+    print("| type | N | slice change | camera only | lens move | lens update only | lens / slice | lens / camera |")
+    print("|---|---|---|---|---|---|---|---|")
+    for dtype, n, r in rows:
+        print("| %s | %d² | %.1f | %.1f | %.1f | %.1f | %.2f | %.2f |" %
+              (dtype, n, r["slice"], r["camera"], r["lens"], r["update"],
+               r["lens"] / r["slice"], r["lens"] / r["camera"]))
+    print("")
+
+    if not args.no_osv:
+        size = parse_list(args.osv_size, int)
+        r = osv_case(size, args.moves, FisheyeSliceFilter)
+        print("Orthographic Slice View (uint16 %d x %d x %d, lens OutputMode Slice in Volume), "
+              "ms, median of %d:" % (size[0], size[1], size[2], args.moves))
+        print("")
+        print("| slice-position change | lens move | lens / slice |")
+        print("|---|---|---|")
+        print("| %.1f | %.1f | %.2f |" % (r["slice"], r["lens"], r["lens"] / r["slice"]))
+        print("")
+
+    if not args.no_memory:
+        r = memory_case(view, args.memory_size, args.memory_moves, FisheyeSliceFilter)
+        print("Memory (Render View, uint16 %d², lens move + Render): RSS %.1f MiB after 100 "
+              "warm-up moves, %.1f MiB after %d more (%+.1f MiB, %+.0f bytes per move; "
+              "%.1f ms per move)" % (args.memory_size, r["before"], r["after"], r["moves"],
+                                     r["after"] - r["before"],
+                                     (r["after"] - r["before"]) * 1048576.0 / max(1, r["moves"]),
+                                     r["ms"]))
+        print("")
+
+    load = os.getloadavg()
+    print("load average %.2f %.2f %.2f at end" % load)
+    print("RESULT: %s" % ("OK" if not _failures else "FAILED"))
+    return 0 if not _failures else 1
+
+
+if __name__ == "__main__":
+    status = main()
+    simple.Disconnect()  # sys.exit() with live render windows dies in an X error under Xvfb
+    sys.exit(status)
