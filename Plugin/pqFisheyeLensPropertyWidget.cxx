@@ -287,14 +287,15 @@ bool pqFisheyeLensPropertyWidget::onWidgetInteraction(
     rep->UpdatePropertyInformation();
   }
   const bool live = this->InLensStroke || this->canApplyLive();
+  if (live && !this->InLensStroke)
+  {
+    // A Start, or an Interaction / End whose Start found the lens waiting for Apply.
+    this->beginLensStroke();
+  }
   switch (event)
   {
     case vtkCommand::StartInteractionEvent:
-      if (live)
-      {
-        this->beginLensStroke();
-      }
-      else
+      if (!live)
       {
         Q_EMIT this->changeAvailable();
       }
@@ -303,10 +304,6 @@ bool pqFisheyeLensPropertyWidget::onWidgetInteraction(
     case vtkCommand::InteractionEvent:
       if (live)
       {
-        if (!this->InLensStroke)
-        {
-          this->beginLensStroke();
-        }
         this->applyLensLive();
       }
       else
@@ -318,10 +315,6 @@ bool pqFisheyeLensPropertyWidget::onWidgetInteraction(
     default:
       if (live)
       {
-        if (!this->InLensStroke)
-        {
-          this->beginLensStroke();
-        }
         this->endLensStroke();
       }
       else
