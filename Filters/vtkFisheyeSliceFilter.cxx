@@ -170,8 +170,9 @@ struct vtkFisheyeSliceFilter::SliceInVolumeState
 
 // The output arrays of the last update (Current: normally still in the output, and held by a
 // view's representation if one shows it) and the older ones that update did not reuse (Spare:
-// free again once the representation took the newer output). An array is rewritten only when
-// the pool's reference is its only one, so two arrays per output array suffice for a view.
+// free again once the representation took the newer output; kept in Slice mode only). An
+// array is rewritten only when the pool's reference is its only one, so two arrays per output
+// array suffice for a view.
 struct vtkFisheyeSliceFilter::OutputArrayPool
 {
   std::vector<vtkSmartPointer<vtkDataArray>> Current;
@@ -734,8 +735,9 @@ int vtkFisheyeSliceFilter::RequestData(
   }
 
   // Keep this update's arrays, and the previous update's ones it could not reuse (a view may
-  // still show them; they are free again once it shows these).
-  for (size_t c = 0; c < numCurrent; ++c)
+  // still show them; they are free again once it shows these). Only for one-slice outputs: a
+  // spare Volume or Slice in Volume array would keep a second copy of the volume alive.
+  for (size_t c = 0; c < numCurrent && this->OutputMode == OUTPUT_SLICE; ++c)
   {
     if (candidates[c])
     {

@@ -35,11 +35,13 @@
  * For interactive use (ParaView re-reads every output after every update) the warped arrays
  * carry their value ranges in VTK's range caches (vtkFisheyeArrayRange: per component, finite,
  * and L2 norm, as vtkDataArray::GetRange() and GetFiniteRange() would compute them), gathered
- * while the rows are written; and output arrays are recycled: the filter keeps the arrays of
- * its last two updates and rewrites one only when nothing else references it (a view's
- * representation holding the previous output keeps that one untouched), so that steady lens
- * moves allocate nothing. Pass-through outputs (LensEnabled off, invalid lens) are the input's
- * arrays, untouched, and release the kept ones.
+ * while the rows are written; and output arrays are recycled: the filter rewrites its last
+ * output's arrays when nothing else references them and, in Slice mode, also keeps the arrays
+ * of the update before (a view's representation holding the previous output keeps that one
+ * untouched and the filter writes the other), so that steady lens moves allocate nothing. A
+ * Volume or Slice in Volume output held elsewhere gets new arrays instead (no second copy of a
+ * volume is kept). Pass-through outputs (LensEnabled off, invalid lens) are the input's arrays,
+ * untouched, and release the kept ones.
  */
 
 #ifndef vtkFisheyeSliceFilter_h

@@ -358,8 +358,9 @@ void TestCachesFollowTheInput()
 
 //------------------------------------------------------------------------------
 // A consumer that holds each new output, as a view's representation does (a shallow copy that
-// it keeps until the next one): the held arrays are never written, the filter alternates
-// between two arrays of its own, and without a consumer it rewrites one array in place.
+// it keeps until the next one): the held arrays are never written, in Slice mode the filter
+// alternates between two arrays of its own (Volume modes: no spare copy of a volume is kept),
+// and without a consumer it rewrites one array in place.
 void TestHeldArraysAreNeverWritten()
 {
   const int ext[6] = { 0, 30, 0, 26, 0, 6 };
@@ -416,7 +417,17 @@ void TestHeldArraysAreNeverWritten()
         heldValues = vtkSmartPointer<vtkImageData>::New();
         heldValues->DeepCopy(out);
       }
-      Check(alternates, what + ": with a consumer, the filter alternates between two arrays");
+      if (mode == vtkFisheyeSliceFilter::OUTPUT_SLICE)
+      {
+        Check(alternates, what + ": with a consumer, the filter alternates between two arrays");
+      }
+      else
+      {
+        std::ostringstream printed;
+        f->Print(printed);
+        Check(printed.str().find("current, 0 spare") != std::string::npos,
+          what + ": with a consumer, no spare volume kept (PrintSelf)");
+      }
 
       // No consumer: the one array is rewritten in place.
       held = nullptr;
