@@ -6,7 +6,8 @@ Run with pvpython under an X server (Xvfb: Mesa llvmpipe), in one process:
         --plugin BUILD/lib/paraview-5.11/plugins/FisheyeLens/FisheyeLens.so [options]
 
 Render View (1024 x 1024 by default), Slice representation, the XZ slice (y index 1) of an
-N x 3 x N volume, for each size N and type (uint16, float32); ms per step, median of --moves:
+N x 3 x N volume, for each size N and type (uint16, float32); ms per step, median of --moves
+(timed in --rounds interleaved rounds, each after one warm-up step):
   slice     ParaView's own slice change: the volume shown as Slice (XZ Plane), its Slice
             property changed (0, 1, 2, 1, ...) + Render;
   camera    camera-only re-render: the lens output shown, the camera panned by half a pixel;
@@ -130,86 +131,91 @@ def lens_output_ok(lens, extent, label):
                  (label, image.GetExtent() if image else None, extent))
 
 
-def render_view_case(view, n, dtype, moves, FisheyeSliceFilter, steps=STEPS):
-    """One size and type in the Render View: dict of medians (ms; NaN for steps not run)."""
+def render_view_case(view, n, dtype, moves, rounds, FisheyeSliceFilter, steps=STEPS):
+    """One size and type in the Render View: dict of medians (ms; NaN for steps not run).
+
+    The steps are timed in `rounds` interleaved rounds (slice change, camera, lens move, lens
+    update, then again), each with one untimed warm-up step, so that a change of the machine's
+    load during the run weighs on every column alike."""
     log("render view: %d x 3 x %d %s" % (n, n, dtype))
     volume = producer(make_volume(n, 3, n, dtype))
     center = [0.5 * (n - 1), 1.0, 0.5 * (n - 1)]
-    warmup = 2
+    extent = [0, n - 1, 1, 1, 0, n - 1]
 
-    # (a) ParaView's own slice change.
+    # The volume shown as Slice (ParaView's own slice change) and the lens shown as Slice; one of
+    # the two is visible at a time.
     shown = simple.Show(volume, view)
     shown.SetRepresentationType("Slice")
     shown.SliceMode = "XZ Plane"
     shown.Slice = 1
     color_fixed(shown, view)
-    set_camera_xz(view, center, 0.5 * n)
-    slices = [0, 1, 2, 1]
-    samples = []
-    for k in range(warmup + moves if "slice" in steps else 0):
-        t0 = time.perf_counter()
-        shown.Slice = slices[k % 4]
-        simple.Render(view)
-        if k >= warmup:
-            samples.append(time.perf_counter() - t0)
-    result = {"slice": median_ms(samples)}
-    simple.Hide(volume, view)
-
-    # The lens, shown as Slice.
     lens = FisheyeSliceFilter(Input=volume, SliceOrientation="XZ")
     lens.SliceIndex = 1
     lens.Center = center
     display = simple.Show(lens, view)
     display.SetRepresentationType("Slice")
     color_fixed(display, view)
+    simple.Hide(lens, view)
     set_camera_xz(view, center, 0.5 * n)
-    extent = [0, n - 1, 1, 1, 0, n - 1]
-    lens_output_ok(lens, extent, "%d %s" % (n, dtype))
-
-    # (b) camera only: pan by half a pixel, back and forth.
     camera = view.GetActiveCamera()
     half_pixel = 0.5 * (2.0 * view.CameraParallelScale) / view.ViewSize[1]
-    samples = []
-    for k in range(warmup + moves if "camera" in steps else 0):
+
+    def slice_step(k):
+        shown.Slice = (0, 1, 2, 1)[k % 4]
+        simple.Render(view)
+
+    def camera_step(k):
         dx = half_pixel if k % 2 == 0 else -half_pixel
-        t0 = time.perf_counter()
         fp = camera.GetFocalPoint()
         pos = camera.GetPosition()
         camera.SetFocalPoint(fp[0] + dx, fp[1], fp[2])
         camera.SetPosition(pos[0] + dx, pos[1], pos[2])
         simple.Render(view)
-        if k >= warmup:
-            samples.append(time.perf_counter() - t0)
-    result["camera"] = median_ms(samples)
 
-    # (c) lens move + Render; (d) lens move + UpdatePipeline only.
-    offsets = lens_offsets(warmup + moves)
-    for key, render in (("lens", True), ("update", False)):
-        if key not in steps:
-            result[key] = float("nan")
-            continue
-        samples = []
-        for k, (du, dv) in enumerate(offsets):
-            t0 = time.perf_counter()
-            lens.Center = [center[0] + du, center[1], center[2] + dv]
-            if render:
-                simple.Render(view)
-            else:
-                lens.UpdatePipeline()
-            if k >= warmup:
-                samples.append(time.perf_counter() - t0)
-            if not render:
-                simple.Render(view)
-        result[key] = median_ms(samples)
-    lens_output_ok(lens, extent, "%d %s after moves" % (n, dtype))
+    offsets = lens_offsets(moves + rounds)
+
+    def lens_step(k):
+        du, dv = offsets[k % len(offsets)]
+        lens.Center = [center[0] + du, center[1], center[2] + dv]
+        simple.Render(view)
+
+    def update_step(k):
+        du, dv = offsets[k % len(offsets)]
+        lens.Center = [center[0] + du, center[1], center[2] + dv]
+        lens.UpdatePipeline()
+
+    samples = {key: [] for key in STEPS}
+    counters = {key: 0 for key in STEPS}
+    per_round = [moves // rounds + (1 if r < moves % rounds else 0) for r in range(rounds)]
+    for r in range(rounds):
+        for key, step in (("slice", slice_step), ("camera", camera_step), ("lens", lens_step),
+                          ("update", update_step)):
+            if key not in steps:
+                continue
+            on_volume = key == "slice"
+            simple.Show(volume, view) if on_volume else simple.Hide(volume, view)
+            simple.Hide(lens, view) if on_volume else simple.Show(lens, view)
+            simple.Render(view)
+            for j in range(1 + per_round[r]):  # the first step of a round is a warm-up
+                k = counters[key]
+                counters[key] += 1
+                t0 = time.perf_counter()
+                step(k)
+                if j > 0:
+                    samples[key].append(time.perf_counter() - t0)
+                if key == "update":
+                    simple.Render(view)  # untimed: the view follows, as it would
+        if "lens" in steps or "update" in steps:
+            lens_output_ok(lens, extent, "%d %s round %d" % (n, dtype, r))
 
     simple.Delete(lens)
     simple.Delete(volume)
-    return result
+    return {key: median_ms(samples[key]) for key in STEPS}
 
 
-def osv_case(size, moves, FisheyeSliceFilter):
-    """The Orthographic Slice View: lens move vs the view's own SlicePosition change."""
+def osv_case(size, moves, rounds, FisheyeSliceFilter):
+    """The Orthographic Slice View: lens move vs the view's own SlicePosition change (in
+    interleaved rounds, as render_view_case)."""
     nx, ny, nz = size
     log("orthographic slice view: %d x %d x %d uint16" % (nx, ny, nz))
     view = simple.CreateView("OrthographicSliceView")
@@ -217,44 +223,50 @@ def osv_case(size, moves, FisheyeSliceFilter):
     volume = producer(make_volume(nx, ny, nz, "uint16"))
     j = ny // 2
     center = [0.5 * (nx - 1), float(j), 0.5 * (nz - 1)]
-    warmup = 2
+    extent = [0, nx - 1, 0, ny - 1, 0, nz - 1]
 
     shown = simple.Show(volume, view)
     color_fixed(shown, view)
-    view.SlicePosition = center
-    simple.Render(view)
-    samples = []
-    steps = [0, 1, 0, -1]
-    for k in range(warmup + moves):
-        t0 = time.perf_counter()
-        view.SlicePosition = [center[0], float(j + steps[k % 4]), center[2]]
-        simple.Render(view)
-        if k >= warmup:
-            samples.append(time.perf_counter() - t0)
-    result = {"slice": median_ms(samples)}
-    simple.Hide(volume, view)
-
     lens = FisheyeSliceFilter(Input=volume, SliceOrientation="XZ", OutputMode="Slice in Volume")
     lens.SliceIndex = j
     lens.Center = center
     display = simple.Show(lens, view)
     color_fixed(display, view)
+    simple.Hide(lens, view)
     view.SlicePosition = center
     simple.Render(view)
-    lens_output_ok(lens, [0, nx - 1, 0, ny - 1, 0, nz - 1], "osv")
-    samples = []
-    for k, (du, dv) in enumerate(lens_offsets(warmup + moves)):
-        t0 = time.perf_counter()
+    offsets = lens_offsets(moves + rounds)
+
+    def slice_step(k):
+        view.SlicePosition = [center[0], float(j + (0, 1, 0, -1)[k % 4]), center[2]]
+        simple.Render(view)
+
+    def lens_step(k):
+        du, dv = offsets[k % len(offsets)]
         lens.Center = [center[0] + du, center[1], center[2] + dv]
         simple.Render(view)
-        if k >= warmup:
-            samples.append(time.perf_counter() - t0)
-    result["lens"] = median_ms(samples)
-    lens_output_ok(lens, [0, nx - 1, 0, ny - 1, 0, nz - 1], "osv after moves")
+
+    samples = {"slice": [], "lens": []}
+    counters = {"slice": 0, "lens": 0}
+    per_round = [moves // rounds + (1 if r < moves % rounds else 0) for r in range(rounds)]
+    for r in range(rounds):
+        for key, step in (("slice", slice_step), ("lens", lens_step)):
+            simple.Show(volume, view) if key == "slice" else simple.Hide(volume, view)
+            simple.Hide(lens, view) if key == "slice" else simple.Show(lens, view)
+            view.SlicePosition = center
+            simple.Render(view)
+            for i in range(1 + per_round[r]):  # the first step of a round is a warm-up
+                k = counters[key]
+                counters[key] += 1
+                t0 = time.perf_counter()
+                step(k)
+                if i > 0:
+                    samples[key].append(time.perf_counter() - t0)
+        lens_output_ok(lens, extent, "osv round %d" % r)
     simple.Delete(lens)
     simple.Delete(volume)
     simple.Delete(view)
-    return result
+    return {key: median_ms(value) for key, value in samples.items()}
 
 
 def memory_case(view, n, moves, FisheyeSliceFilter):
@@ -299,6 +311,8 @@ def main(argv=None):
     parser.add_argument("--sizes", default="1024,2048,4096", help="slice sizes N (N x 3 x N)")
     parser.add_argument("--types", default="uint16,float32", help="uint16,float32")
     parser.add_argument("--moves", type=int, default=20, help="timed steps per measurement")
+    parser.add_argument("--rounds", type=int, default=4,
+                        help="interleaved rounds the Render View steps are split into")
     parser.add_argument("--view-size", type=int, default=1024, help="Render View side (px)")
     parser.add_argument("--osv-size", default="256,40,256", help="OSV volume (nx,ny,nz)")
     parser.add_argument("--no-osv", action="store_true", help="skip the Orthographic Slice View")
@@ -311,7 +325,7 @@ def main(argv=None):
                         help="tiny sizes, 3 moves, 50 memory moves (what ctest runs)")
     args = parser.parse_args(argv)
     if args.smoke:
-        args.sizes, args.moves, args.osv_size = "64", 3, "32,8,32"
+        args.sizes, args.moves, args.rounds, args.osv_size = "64", 3, 1, "32,8,32"
         args.memory_moves, args.memory_size = 50, 64
 
     if not hasattr(simple, "FisheyeSliceFilter"):
@@ -341,10 +355,10 @@ def main(argv=None):
     rows = []
     for dtype in parse_list(args.types):
         for n in parse_list(args.sizes, int):
-            rows.append((dtype, n, render_view_case(view, n, dtype, args.moves, FisheyeSliceFilter,
-                                                    parse_list(args.steps))))
-    print("ms per step, median of %d (Render View, Slice representation, XZ slice of N x 3 x N):"
-          % args.moves)
+            rows.append((dtype, n, render_view_case(view, n, dtype, args.moves, args.rounds,
+                                                    FisheyeSliceFilter, parse_list(args.steps))))
+    print("ms per step, median of %d in %d interleaved rounds (Render View, Slice representation, "
+          "XZ slice of N x 3 x N):" % (args.moves, args.rounds))
     print("")
     print("| type | N | slice change | camera only | lens move | lens update only | lens / slice | lens / camera |")
     print("|---|---|---|---|---|---|---|---|")
@@ -356,9 +370,10 @@ def main(argv=None):
 
     if not args.no_osv:
         size = parse_list(args.osv_size, int)
-        r = osv_case(size, args.moves, FisheyeSliceFilter)
+        r = osv_case(size, args.moves, args.rounds, FisheyeSliceFilter)
         print("Orthographic Slice View (uint16 %d x %d x %d, lens OutputMode Slice in Volume), "
-              "ms, median of %d:" % (size[0], size[1], size[2], args.moves))
+              "ms, median of %d in %d interleaved rounds:" % (size[0], size[1], size[2], args.moves,
+                                                        args.rounds))
         print("")
         print("| slice-position change | lens move | lens / slice |")
         print("|---|---|---|")
