@@ -7,6 +7,7 @@
 #include "FisheyeTestUtilities.h"
 
 #include "vtkFisheyeArrayRange.h"
+#include "vtkFisheyeSimd.h"
 #include "vtkFisheyeSliceFilter.h"
 #include "vtkFloatArray.h"
 #include "vtkInformation.h"
@@ -294,6 +295,37 @@ void TestRangeCachesEverywhere()
   }
   vtkFisheyeArrayRange::Compute(nan, 0).Store(nan);
   CheckRangeCache(nan, "vtkFisheyeArrayRange::Compute, NaN component");
+  // More components than the accumulator's per-component lanes (16).
+  vtkNew<vtkFloatArray> wide;
+  wide->SetNumberOfComponents(20);
+  wide->SetNumberOfTuples(40);
+  for (vtkIdType t = 0; t < 40; ++t)
+  {
+    for (int c = 0; c < 20; ++c)
+    {
+      const int id = static_cast<int>(t) * 20 + c;
+      wide->SetComponent(t, c, id % 13 == 3 ? NaN : (id % 17 == 5 ? -Inf : 0.5 * id - 100.0 * c));
+    }
+  }
+  vtkFisheyeArrayRange::Compute(wide, 0).Store(wide);
+  CheckRangeCache(wide, "vtkFisheyeArrayRange::Compute, 20 components");
+
+  // The plain x86-64 loops (FISHEYE_LENS_SIMD=scalar) give the same caches.
+  vtkFisheyeSimd::SetMaximumLevel(vtkFisheyeSimd::SCALAR);
+  for (int type : { VTK_UNSIGNED_SHORT, VTK_FLOAT })
+  {
+    auto input = MakeInput(ext, type, 1, type == VTK_FLOAT);
+    vtkNew<vtkFisheyeSliceFilter> f;
+    f->SetInputData(input);
+    Configure(f, vtkFisheyeSliceFilter::SLICE_XY, vtkFisheyeSliceFilter::OUTPUT_SLICE,
+      vtkFisheyeSliceFilter::INTERPOLATION_LINEAR);
+    SetLens(f, 0.5, 0.5);
+    f->Update();
+    CheckAllRangeCaches(
+      f->GetOutput(), std::string("scalar kernels, ") + vtkImageScalarTypeNameMacro(type));
+  }
+  vtkFisheyeSimd::SetMaximumLevel(vtkFisheyeSimd::AVX2);
+
   // No values: VTK caches nothing for an empty array, nor does Store().
   vtkNew<vtkUnsignedShortArray> empty;
   vtkFisheyeArrayRange none;
