@@ -12,7 +12,9 @@ input path, which ParaView's own XML test playback does not take) checks that
   - after each, without Apply, the image is up to date: the filter's output equals a fresh
     filter's output for the same lens (the probe in the GUI compares every value);
   - each key and the whole drag are one undo step each ("Change Fisheye Lens"), and Ctrl+Z
-    (ParaView's Undo) takes the whole drag back in one step.
+    (ParaView's Undo) takes the whole drag back in one step;
+  - O turns the lens off and on again at the cursor, the lens then follows the mouse live, and
+    the followed moves with their drop (a click) are one undo step that Ctrl+Z takes back.
 Prints "FAIL: ..." for each failed check and exits non-zero.
 """
 import json
@@ -109,6 +111,12 @@ try:
         return (int(round(left + cex + (world_u - cx) / px)),
                 int(round(top + (height - 1 - cey) - (world_v - cz) / px)))
 
+    def to_world(sx, sy):
+        """The in-plane point (x, z) under a screen position (inverse of to_screen)."""
+        cx, _, cz = state0["applied"]["Center"]
+        cex, cey = centre_px
+        return (cx + (sx - left - cex) * px, cz - (sy - top - (height - 1 - cey)) * px)
+
     state0 = state
     # The lens centre in display pixels: the camera is centred on it (the main job's 2D view).
     centre_px = (state["view_size"][0] / 2.0, state["view_size"][1] / 2.0)
@@ -173,6 +181,49 @@ try:
           "Ctrl+Z: one undo step takes the whole drag back (Center %s, before the drag %s)"
           % (state["applied"]["Center"], c0))
     check(state["up_to_date"], "Ctrl+Z: the image follows the undo")
+
+    # Follow-cursor: O turns the lens off, O again puts it on at the cursor and follows it; the
+    # followed moves and the drop are one stroke: one undo step, live all along.
+    c0 = state["applied"]["Center"]
+    lens_sets = state["undo_sets"].count("Change Fisheye Lens")
+    xdotool("mousemove", *to_screen(c0[0] + 0.5 * r0, c0[2]))
+    settle()
+    xdotool("key", "o")
+    state = settle()
+    check(state["applied"]["LensEnabled"] == 0 and state["up_to_date"],
+          "O: the lens off, the image unwarped without Apply")
+    p1 = to_screen(c0[0] - 0.3 * r0, c0[2] + 0.2 * r0)
+    xdotool("mousemove", *p1)
+    settle()
+    xdotool("key", "o")
+    state = settle()
+    on_at = state["applied"]["Center"]
+    check(state["applied"]["LensEnabled"] == 1 and state["up_to_date"],
+          "O again: the lens on, the image warped without Apply")
+    check(abs(on_at[0] - to_world(*p1)[0]) <= 1.5 * px and
+          abs(on_at[2] - to_world(*p1)[1]) <= 1.5 * px,
+          "O again: the lens at the cursor (%s, cursor at %s)" % (on_at, to_world(*p1)))
+    for i in range(1, 9):
+        xdotool("mousemove", p1[0] + 6 * i, p1[1] - 4 * i)
+        time.sleep(0.05)
+    state = settle()
+    followed = state["applied"]["Center"]
+    target = to_world(p1[0] + 48, p1[1] - 32)
+    check(abs(followed[0] - target[0]) <= 1.5 * px and abs(followed[2] - target[1]) <= 1.5 * px
+          and state["up_to_date"],
+          "follow-cursor: the lens follows the mouse live (%s, cursor at %s; %d values differ)"
+          % (followed, target, state["differing_values"]))
+    xdotool("click", 1)
+    state = settle()
+    check(state["undo_sets"].count("Change Fisheye Lens") == lens_sets + 3,
+          "O, O and the followed stroke with its drop are one undo step each (%s)"
+          % state["undo_sets"])
+    xdotool("key", "ctrl+z")
+    state = settle()
+    back = state["applied"]["Center"]
+    check(max(abs(a - b) for a, b in zip(back, on_at)) < 1e-9 and state["up_to_date"],
+          "Ctrl+Z: one undo step takes the whole followed stroke back (Center %s, at O %s)"
+          % (back, on_at))
 except Exception as error:  # a broken GUI or probe is a failure, not a crash of the driver
     check(False, "driver: %s" % error)
 finally:

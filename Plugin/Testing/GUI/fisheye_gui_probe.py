@@ -86,6 +86,9 @@ def on_timer(caller, event):
     os.rename(temporary, os.path.join(PROBE_DIR, "reply"))
 
 
+# Room for every step the driver makes (ParaView keeps 10 by default, dropping the oldest).
+servermanager.vtkSMProxyManager.GetProxyManager().GetUndoStackBuilder().GetUndoStack() \
+    .SetStackDepth(100)
 view.GetInteractor().AddObserver("TimerEvent", on_timer)
 view.GetInteractor().CreateRepeatingTimer(100)
 print("fisheye_gui_probe: ready")
