@@ -131,6 +131,31 @@ def lens_output_ok(lens, extent, label):
                  (label, image.GetExtent() if image else None, extent))
 
 
+def time_interleaved(steps, moves, rounds, prepare, after_step=None, after_round=None):
+    """Seconds per step for each (key, step(k)) of steps, timed in rounds that interleave the
+    steps (so that a change of machine load hits every step alike): per round, prepare(key),
+    one untimed warm-up step, then about moves / rounds timed steps; after_step(key) runs untimed
+    after each step, after_round(r) at the end of each round. Returns {key: [seconds, ...]}."""
+    samples = {key: [] for key, _ in steps}
+    counters = {key: 0 for key, _ in steps}
+    per_round = [moves // rounds + (1 if r < moves % rounds else 0) for r in range(rounds)]
+    for r in range(rounds):
+        for key, step in steps:
+            prepare(key)
+            for j in range(1 + per_round[r]):
+                k = counters[key]
+                counters[key] += 1
+                t0 = time.perf_counter()
+                step(k)
+                if j > 0:
+                    samples[key].append(time.perf_counter() - t0)
+                if after_step:
+                    after_step(key)
+        if after_round:
+            after_round(r)
+    return samples
+
+
 def render_view_case(view, n, dtype, moves, rounds, FisheyeSliceFilter, steps=STEPS):
     """One size and type in the Render View: dict of medians (ms; NaN for steps not run).
 
@@ -184,33 +209,28 @@ def render_view_case(view, n, dtype, moves, rounds, FisheyeSliceFilter, steps=ST
         lens.Center = [center[0] + du, center[1], center[2] + dv]
         lens.UpdatePipeline()
 
-    samples = {key: [] for key in STEPS}
-    counters = {key: 0 for key in STEPS}
-    per_round = [moves // rounds + (1 if r < moves % rounds else 0) for r in range(rounds)]
-    for r in range(rounds):
-        for key, step in (("slice", slice_step), ("camera", camera_step), ("lens", lens_step),
-                          ("update", update_step)):
-            if key not in steps:
-                continue
-            on_volume = key == "slice"
-            simple.Show(volume, view) if on_volume else simple.Hide(volume, view)
-            simple.Hide(lens, view) if on_volume else simple.Show(lens, view)
-            simple.Render(view)
-            for j in range(1 + per_round[r]):  # the first step of a round is a warm-up
-                k = counters[key]
-                counters[key] += 1
-                t0 = time.perf_counter()
-                step(k)
-                if j > 0:
-                    samples[key].append(time.perf_counter() - t0)
-                if key == "update":
-                    simple.Render(view)  # untimed: the view follows, as it would
+    def prepare(key):
+        on_volume = key == "slice"
+        simple.Show(volume, view) if on_volume else simple.Hide(volume, view)
+        simple.Hide(lens, view) if on_volume else simple.Show(lens, view)
+        simple.Render(view)
+
+    def after_step(key):
+        if key == "update":
+            simple.Render(view)  # untimed: the view follows, as it would
+
+    def after_round(r):
         if "lens" in steps or "update" in steps:
             lens_output_ok(lens, extent, "%d %s round %d" % (n, dtype, r))
 
+    chosen = [(key, step) for key, step in (("slice", slice_step), ("camera", camera_step),
+                                            ("lens", lens_step), ("update", update_step))
+              if key in steps]
+    samples = time_interleaved(chosen, moves, rounds, prepare, after_step, after_round)
+
     simple.Delete(lens)
     simple.Delete(volume)
-    return {key: median_ms(samples[key]) for key in STEPS}
+    return {key: median_ms(samples.get(key, [])) for key in STEPS}
 
 
 def osv_case(size, moves, rounds, FisheyeSliceFilter):
@@ -246,23 +266,17 @@ def osv_case(size, moves, rounds, FisheyeSliceFilter):
         lens.Center = [center[0] + du, center[1], center[2] + dv]
         simple.Render(view)
 
-    samples = {"slice": [], "lens": []}
-    counters = {"slice": 0, "lens": 0}
-    per_round = [moves // rounds + (1 if r < moves % rounds else 0) for r in range(rounds)]
-    for r in range(rounds):
-        for key, step in (("slice", slice_step), ("lens", lens_step)):
-            simple.Show(volume, view) if key == "slice" else simple.Hide(volume, view)
-            simple.Hide(lens, view) if key == "slice" else simple.Show(lens, view)
-            view.SlicePosition = center
-            simple.Render(view)
-            for i in range(1 + per_round[r]):  # the first step of a round is a warm-up
-                k = counters[key]
-                counters[key] += 1
-                t0 = time.perf_counter()
-                step(k)
-                if i > 0:
-                    samples[key].append(time.perf_counter() - t0)
+    def prepare(key):
+        simple.Show(volume, view) if key == "slice" else simple.Hide(volume, view)
+        simple.Hide(lens, view) if key == "slice" else simple.Show(lens, view)
+        view.SlicePosition = center
+        simple.Render(view)
+
+    def after_round(r):
         lens_output_ok(lens, extent, "osv round %d" % r)
+
+    samples = time_interleaved((("slice", slice_step), ("lens", lens_step)), moves, rounds,
+                               prepare, after_round=after_round)
     simple.Delete(lens)
     simple.Delete(volume)
     simple.Delete(view)
