@@ -133,6 +133,11 @@ pqFisheyeLensPropertyWidget::pqFisheyeLensPropertyWidget(
     this->WidgetObservers.push_back(this->widgetProxy()->AddObserver(
       event, this, &pqFisheyeLensPropertyWidget::onWidgetInteraction, 1.0f));
   }
+  if (pqUndoStack* undoStack = pqApplicationCore::instance()->getUndoStack())
+  {
+    this->connect(undoStack, SIGNAL(undone()), SLOT(restartLensStroke()));
+    this->connect(undoStack, SIGNAL(redone()), SLOT(restartLensStroke()));
+  }
 
   // An orientation edited in the panel brings that orientation's lens defaults.
   if (vtkSMProperty* orientationProp = smproxy->GetProperty("SliceOrientation"))
@@ -142,6 +147,13 @@ pqFisheyeLensPropertyWidget::pqFisheyeLensPropertyWidget(
       SLOT(followOrientationEdit()));
     pqCoreUtilities::connect(
       orientationProp, vtkCommand::ModifiedEvent, this, SLOT(orientationApplied()));
+  }
+
+  // A followed stroke ends before a slice edit (the lens values belong to the applied slice).
+  if (vtkSMProperty* indexProp = smproxy->GetProperty("SliceIndex"))
+  {
+    pqCoreUtilities::connect(
+      indexProp, vtkCommand::UncheckedPropertyModifiedEvent, this, SLOT(slicePropertyEdited()));
   }
 
   // The slice plane follows the filter's SliceOrientation / SliceIndex (panel values too) and
@@ -164,6 +176,9 @@ pqFisheyeLensPropertyWidget::pqFisheyeLensPropertyWidget(
 //-----------------------------------------------------------------------------
 pqFisheyeLensPropertyWidget::~pqFisheyeLensPropertyWidget()
 {
+  // A followed stroke ends while this widget still records it (the base class's removal of the
+  // widget from the view would end it later, unrecorded).
+  this->endFollowing();
   if (this->ObservedSlicePosition)
   {
     this->ObservedSlicePosition->RemoveObserver(this->SlicePositionObserver);
@@ -282,9 +297,22 @@ bool pqFisheyeLensPropertyWidget::onWidgetInteraction(
 {
   // ParaView copies the widget's values to the filter's unchecked properties right after its
   // observers: do it first, so that this stroke sees them.
-  if (vtkSMProxy* rep = this->widgetProxy()->GetRepresentationProxy())
+  vtkSMNewWidgetRepresentationProxy* wdgProxy = this->widgetProxy();
+  if (vtkSMProxy* rep = wdgProxy->GetRepresentationProxy())
   {
     rep->UpdatePropertyInformation();
+  }
+  // ParaView's links pass on a change of the widget's information values only, and those are
+  // pulled only here: after an undo or a panel edit moved the widget they are stale and miss a
+  // change back to them (O turning the lens off again after an undo). Copy the widget's values
+  // to the filter's pending ones directly.
+  for (vtkSMProperty* prop : this->lensProperties())
+  {
+    vtkSMProperty* widgetProp = wdgProxy->GetProperty(this->propertyGroup()->GetFunction(prop));
+    if (vtkSMProperty* info = widgetProp ? widgetProp->GetInformationProperty() : nullptr)
+    {
+      vtkSMUncheckedPropertyHelper(prop).Copy(vtkSMPropertyHelper(info));
+    }
   }
   const bool live = this->InLensStroke || this->canApplyLive();
   if (live && !this->InLensStroke)
@@ -330,11 +358,66 @@ bool pqFisheyeLensPropertyWidget::onWidgetInteraction(
 }
 
 //-----------------------------------------------------------------------------
+void pqFisheyeLensPropertyWidget::endFollowing()
+{
+  vtkSMNewWidgetRepresentationProxy* wdgProxy = this->widgetProxy();
+  vtkSMProperty* follow = wdgProxy ? wdgProxy->GetProperty("FollowCursor") : nullptr;
+  if (!this->InLensStroke || !follow)
+  {
+    return;
+  }
+  // The property may still read 1 from the start of following: push 0 whatever it reads.
+  vtkSMPropertyHelper(follow).Set(0);
+  follow->Modified();
+  wdgProxy->UpdateVTKObjects();
+}
+
+//-----------------------------------------------------------------------------
+void pqFisheyeLensPropertyWidget::slicePropertyEdited()
+{
+  this->endFollowing();
+}
+
+//-----------------------------------------------------------------------------
+void pqFisheyeLensPropertyWidget::restartLensStroke()
+{
+  if (this->InLensStroke)
+  {
+    this->beginLensStroke();
+  }
+}
+
+//-----------------------------------------------------------------------------
+void pqFisheyeLensPropertyWidget::apply()
+{
+  this->endFollowing();
+  this->Superclass::apply();
+}
+
+//-----------------------------------------------------------------------------
+void pqFisheyeLensPropertyWidget::reset()
+{
+  this->endFollowing();
+  this->Superclass::reset();
+}
+
+//-----------------------------------------------------------------------------
 void pqFisheyeLensPropertyWidget::lensEdited()
 {
   if (this->InLensStroke)
   {
-    // A widget stroke is under way; it takes this value with it.
+    // A followed stroke is under way: the edit is one of its changes; Lens Enabled off ends it
+    // (the widget would go on following an invisible lens).
+    if (vtkSMProperty* enabled = this->propertyGroup()->GetProperty("LensEnabled"))
+    {
+      if (vtkSMUncheckedPropertyHelper(enabled).GetAsInt() == 0)
+      {
+        this->endFollowing();
+        return;
+      }
+    }
+    this->applyLensLive();
+    this->render();
     return;
   }
   if (!this->canApplyLive())
@@ -440,6 +523,9 @@ void pqFisheyeLensPropertyWidget::followOrientationEdit()
   {
     return;
   }
+  // A followed stroke ends with the lens of the applied orientation, before the new
+  // orientation's defaults arrive.
+  this->endFollowing();
   const int edited = vtkSMUncheckedPropertyHelper(filter, "SliceOrientation").GetAsInt();
   if (edited == this->LensOrientation || edited < 0 || edited > 2)
   {
@@ -582,6 +668,43 @@ void pqFisheyeLensPropertyWidget::placeWidget()
     extent[2 * axis + 1]);
   const double position = bounds[2 * axis] + (index - extent[2 * axis]) * spacing[axis];
 
+  // Called after every update of the filter (each live lens move): push only a slice that changed.
+  std::vector<double> slice(bounds, bounds + 6);
+  slice.insert(slice.end(), spacing, spacing + 3);
+  slice.push_back(orientation);
+  slice.push_back(position);
+  bool changed = slice != this->PlacedSlice;
+  if (changed)
+  {
+    this->PlacedSlice = slice;
+    this->pushSlice(bounds, spacing, orientation, axis, position);
+  }
+
+  // In an Orthographic Slice View the pane of this orientation shows the lens slice.
+  if (vtkSMProperty* positionProp = this->orthographicSlicePosition())
+  {
+    double viewPosition[3];
+    vtkSMPropertyHelper(positionProp).Get(viewPosition, 3);
+    if (viewPosition[axis] != position)
+    {
+      viewPosition[axis] = position;
+      vtkSMPropertyHelper(positionProp).Set(viewPosition, 3);
+      this->view()->getViewProxy()->UpdateVTKObjects();
+      changed = true;
+    }
+  }
+  if (changed)
+  {
+    this->render();
+  }
+}
+
+//-----------------------------------------------------------------------------
+void pqFisheyeLensPropertyWidget::pushSlice(
+  const double bounds[6], const double spacing[3], int orientation, int axis, double position)
+{
+  vtkSMProxy* filter = this->proxy();
+  vtkSMNewWidgetRepresentationProxy* wdgProxy = this->widgetProxy();
   vtkSMPropertyHelper(wdgProxy, "ImageBounds").Set(bounds, 6);
   vtkSMPropertyHelper(wdgProxy, "ImageSpacing").Set(spacing, 3);
   vtkSMPropertyHelper(wdgProxy, "SliceOrientation").Set(orientation);
@@ -600,20 +723,6 @@ void pqFisheyeLensPropertyWidget::placeWidget()
   vtkSMPropertyHelper(wdgProxy, "Center").Set(center, 3);
   wdgProxy->GetProperty("Center")->Modified();
   wdgProxy->UpdateVTKObjects();
-
-  // In an Orthographic Slice View the pane of this orientation shows the lens slice.
-  if (vtkSMProperty* positionProp = this->orthographicSlicePosition())
-  {
-    double viewPosition[3];
-    vtkSMPropertyHelper(positionProp).Get(viewPosition, 3);
-    if (viewPosition[axis] != position)
-    {
-      viewPosition[axis] = position;
-      vtkSMPropertyHelper(positionProp).Set(viewPosition, 3);
-      this->view()->getViewProxy()->UpdateVTKObjects();
-    }
-  }
-  this->render();
 }
 
 //-----------------------------------------------------------------------------
@@ -632,7 +741,9 @@ void pqFisheyeLensPropertyWidget::startFollowingCursor()
 {
   vtkSMNewWidgetRepresentationProxy* wdgProxy = this->widgetProxy();
   vtkSMPropertyHelper(wdgProxy, "LensEnabled").Set(1);
+  // The property still reads 1 when the widget ended following by itself (O, a drop).
   vtkSMPropertyHelper(wdgProxy, "FollowCursor").Set(1);
+  wdgProxy->GetProperty("FollowCursor")->Modified();
   wdgProxy->UpdateVTKObjects();
   if (this->ShowLens)
   {

@@ -89,6 +89,13 @@ public Q_SLOTS:
    */
   void setView(pqView* view) override;
 
+  /**
+   * A followed stroke under way ends first (its lens values become one undo step), then the
+   * panel's changes are applied / reset as usual.
+   */
+  void apply() override;
+  void reset() override;
+
 protected Q_SLOTS:
   /**
    * Slice plane, image bounds and spacing from the filter and its input; the lens' own values
@@ -116,9 +123,21 @@ protected Q_SLOTS:
   void orientationApplied();
 
   /**
-   * A lens field or check box of the panel was edited: apply it live (one undo step).
+   * A lens field or check box of the panel was edited: apply it live (one undo step; during a
+   * followed stroke a change of that stroke, and Lens Enabled off ends following).
    */
   void lensEdited();
+
+  /**
+   * A slice property edited in the panel (not yet applied): a followed stroke ends first, with
+   * the lens values of the applied slice.
+   */
+  void slicePropertyEdited();
+
+  /**
+   * After an undo or redo a stroke under way starts again from the values it brought.
+   */
+  void restartLensStroke();
 
 protected:
   /**
@@ -154,6 +173,12 @@ private:
   void endLensStroke();
   // Whether the widget is shown and on, so that it takes the lens keys.
   bool lensTakesKeys() const;
+  // Push the slice plane, image bounds and spacing to the widget proxy (and the filter's Center
+  // in that plane).
+  void pushSlice(
+    const double bounds[6], const double spacing[3], int orientation, int axis, double position);
+  // End follow-cursor mode in the widget, which ends a followed stroke (EndInteractionEvent).
+  void endFollowing();
 
   QCheckBox* ShowLens = nullptr;
   // The Slice Orientation the lens values in the panel belong to.
@@ -168,6 +193,8 @@ private:
   std::vector<std::vector<double>> LensStrokeStart;
   // The view widget the key filter is installed on.
   QPointer<QWidget> KeyWidget;
+  // What placeWidget() last pushed to the widget proxy: bounds, spacing, orientation, position.
+  std::vector<double> PlacedSlice;
 };
 
 #endif
