@@ -131,6 +131,17 @@ def lens_output_ok(lens, extent, label):
                  (label, image.GetExtent() if image else None, extent))
 
 
+def show_lens(FisheyeSliceFilter, volume, view, center):
+    """The lens on the middle XZ slice (index 1) of an N x 3 x N volume, shown as Slice."""
+    lens = FisheyeSliceFilter(Input=volume, SliceOrientation="XZ")
+    lens.SliceIndex = 1
+    lens.Center = center
+    display = simple.Show(lens, view)
+    display.SetRepresentationType("Slice")
+    color_fixed(display, view)
+    return lens
+
+
 def time_interleaved(steps, moves, rounds, prepare, after_step=None, after_round=None):
     """Seconds per step for each (key, step(k)) of steps, timed in rounds that interleave the
     steps (so that a change of machine load hits every step alike): per round, prepare(key),
@@ -174,12 +185,7 @@ def render_view_case(view, n, dtype, moves, rounds, FisheyeSliceFilter, steps=ST
     shown.SliceMode = "XZ Plane"
     shown.Slice = 1
     color_fixed(shown, view)
-    lens = FisheyeSliceFilter(Input=volume, SliceOrientation="XZ")
-    lens.SliceIndex = 1
-    lens.Center = center
-    display = simple.Show(lens, view)
-    display.SetRepresentationType("Slice")
-    color_fixed(display, view)
+    lens = show_lens(FisheyeSliceFilter, volume, view, center)
     simple.Hide(lens, view)
     set_camera_xz(view, center, 0.5 * n)
     camera = view.GetActiveCamera()
@@ -288,12 +294,7 @@ def memory_case(view, n, moves, FisheyeSliceFilter):
     log("memory: %d lens moves at %d x 3 x %d uint16" % (moves, n, n))
     volume = producer(make_volume(n, 3, n, "uint16"))
     center = [0.5 * (n - 1), 1.0, 0.5 * (n - 1)]
-    lens = FisheyeSliceFilter(Input=volume, SliceOrientation="XZ")
-    lens.SliceIndex = 1
-    lens.Center = center
-    display = simple.Show(lens, view)
-    display.SetRepresentationType("Slice")
-    color_fixed(display, view)
+    lens = show_lens(FisheyeSliceFilter, volume, view, center)
     set_camera_xz(view, center, 0.5 * n)
     offsets = lens_offsets(20)
     warmup = min(100, moves)
