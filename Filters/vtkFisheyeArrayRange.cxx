@@ -289,24 +289,18 @@ void vtkFisheyeArrayRange::Merge(const vtkFisheyeArrayRange& other)
 //------------------------------------------------------------------------------
 void vtkFisheyeArrayRange::GetRange(int component, double range[2]) const
 {
-  if (component < 0 && this->Components == 1)
-  {
-    component = 0;
-  }
-  if (component < 0)
-  {
-    range[0] = this->Tuples ? std::sqrt(this->Norm2[0]) : this->Norm2[0];
-    range[1] = this->Tuples ? std::sqrt(this->Norm2[1]) : this->Norm2[1];
-  }
-  else if (component < this->Components)
-  {
-    range[0] = this->Ranges[2 * component];
-    range[1] = this->Ranges[2 * component + 1];
-  }
+  this->Select(this->Ranges, this->Norm2, component, range);
 }
 
 //------------------------------------------------------------------------------
 void vtkFisheyeArrayRange::GetFiniteRange(int component, double range[2]) const
+{
+  this->Select(this->FiniteRanges, this->FiniteNorm2, component, range);
+}
+
+//------------------------------------------------------------------------------
+void vtkFisheyeArrayRange::Select(
+  const std::vector<double>& ranges, const double norm2[2], int component, double range[2]) const
 {
   if (component < 0 && this->Components == 1)
   {
@@ -314,13 +308,13 @@ void vtkFisheyeArrayRange::GetFiniteRange(int component, double range[2]) const
   }
   if (component < 0)
   {
-    range[0] = this->Tuples ? std::sqrt(this->FiniteNorm2[0]) : this->FiniteNorm2[0];
-    range[1] = this->Tuples ? std::sqrt(this->FiniteNorm2[1]) : this->FiniteNorm2[1];
+    range[0] = this->Tuples ? std::sqrt(norm2[0]) : norm2[0];
+    range[1] = this->Tuples ? std::sqrt(norm2[1]) : norm2[1];
   }
   else if (component < this->Components)
   {
-    range[0] = this->FiniteRanges[2 * component];
-    range[1] = this->FiniteRanges[2 * component + 1];
+    range[0] = ranges[2 * component];
+    range[1] = ranges[2 * component + 1];
   }
 }
 

@@ -90,6 +90,10 @@ public:
   static vtkFisheyeArrayRange Compute(vtkDataArray* array, int threads);
 
 private:
+  // GetRange / GetFiniteRange of one kind: a component's range, or the L2 norm's for -1.
+  void Select(
+    const std::vector<double>& ranges, const double norm2[2], int component, double range[2]) const;
+
   int DataType = -1;
   int Components = 0;
   bool Valid = false;
