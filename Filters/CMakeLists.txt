@@ -6,16 +6,20 @@ set(nowrap_classes
   vtkFisheyeArrayRange
   vtkFisheyeDisplacementGrid
   vtkFisheyeLensLandmarks
+  vtkFisheyeLensProfile
   vtkFisheyeParallel
+  vtkFisheyeRadialLensProfile
   vtkFisheyeSimd
   vtkFisheyeSliceFrame
   vtkFisheyeSliceResampler
-  vtkFisheyeThinPlateSplineMapping)
+  vtkFisheyeThinPlateSplineMapping
+  vtkFisheyeThinPlateSplineProfile)
 
 vtk_module_add_module(FisheyeLens::Filters
   CLASSES ${classes}
   NOWRAP_CLASSES ${nowrap_classes}
   SOURCES vtkFisheyeThinPlateSplineKernel.cxx
+  HEADERS vtkFisheyeLensConstants.h
   PRIVATE_HEADERS vtkFisheyeThinPlateSplineKernel.h)
 
 # The spline's kernel loop: -ffast-math lets GCC vectorise its logarithm (libmvec, in libm).

@@ -1,8 +1,7 @@
 #include "vtkFisheyeDisplacementGrid.h"
 
-#include "vtkFisheyeLensLandmarks.h"
+#include "vtkFisheyeLensProfile.h"
 #include "vtkFisheyeParallel.h"
-
 #include "vtkFisheyeSimd.h"
 
 #include <algorithm>
@@ -132,36 +131,36 @@ __attribute__((target("avx2"))) void InterpolateSpanAVX2(const float* w, int ste
 }
 
 //------------------------------------------------------------------------------
-void vtkFisheyeDisplacementGrid::Build(const Mapping& mapping, const vtkFisheyeSliceFrame& frame,
-  double centerU, double centerV, double radius, const std::vector<Singularity>& singularities,
-  int threads)
+void vtkFisheyeDisplacementGrid::Build(const vtkFisheyeLensProfile& profile, int threads)
 {
+  const vtkFisheyeSliceFrame& frame = profile.GetFrame();
+  this->Profile = &profile;
   this->Frame = frame;
   this->SimdLevel = vtkFisheyeSimd::GetLevel();
   this->NumberOfU = frame.GetNumberOfU();
   this->NumberOfV = frame.GetNumberOfV();
+  this->Levels.clear();
+  this->Exact.clear();
+  this->NumberOfExact = 0;
+  const std::vector<vtkFisheyeLensProfile::GridLevel> levels = profile.GetGridLevels();
+  if (levels.empty())
+  {
+    return; // evaluated exactly per pixel (EvaluateSpan)
+  }
 
   const int* local = frame.GetLocalExtent();
-  const double ci = frame.UToIndex(centerU) - local[0];
-  const double cj = frame.VToIndex(centerV) - local[2];
-  const double px = frame.GetPixelSize();
-  // (step, reach): the whole slice every 32 px, then R + 400 px every 16, R + 100 px every 4.
-  const struct
-  {
-    int Step;
-    double Reach;
-  } levels[3] = { { 32, INFINITY }, { 16, radius + 400.0 * px }, { 4, radius + 100.0 * px } };
-  this->Levels.clear();
-  for (const auto& l : levels)
+  const double ci = frame.UToIndex(profile.GetLens().CenterU) - local[0];
+  const double cj = frame.VToIndex(profile.GetLens().CenterV) - local[2];
+  for (const vtkFisheyeLensProfile::GridLevel& l : levels)
   {
     Level level;
-    if (this->LayoutLevel(level, l.Step, l.Reach, ci, cj))
+    if (this->LayoutLevel(level, l.StepPixels, l.Reach, ci, cj))
     {
       this->Levels.push_back(std::move(level));
     }
   }
   std::vector<std::pair<int, ExactPixel*>> exact;
-  this->LayoutExact(singularities, exact);
+  this->LayoutExact(exact);
 
   // All the mapping evaluations in one parallel loop (one start-up of the threads per lens
   // move): items [0, rows) are the levels' node rows, then chunks of exact pixels.
@@ -190,13 +189,13 @@ void vtkFisheyeDisplacementGrid::Build(const Mapping& mapping, const vtkFisheyeS
             nj -= this->Levels[l++].Nodes[1];
           }
           this->EvaluateLevelRow(
-            this->Levels[l], nj, mapping, b, b + widest, b + 2 * widest, b + 3 * widest);
+            this->Levels[l], nj, b, b + widest, b + 2 * widest, b + 3 * widest);
         }
         else
         {
           const size_t first = static_cast<size_t>(item - rows) * ExactChunk;
           const size_t last = std::min(exact.size(), first + ExactChunk);
-          this->EvaluateExact(exact.data() + first, static_cast<int>(last - first), mapping, b,
+          this->EvaluateExact(exact.data() + first, static_cast<int>(last - first), b,
             b + widest, b + 2 * widest, b + 3 * widest);
         }
       }
@@ -204,16 +203,17 @@ void vtkFisheyeDisplacementGrid::Build(const Mapping& mapping, const vtkFisheyeS
 }
 
 //------------------------------------------------------------------------------
-void vtkFisheyeDisplacementGrid::LayoutExact(
-  const std::vector<Singularity>& singularities, std::vector<std::pair<int, ExactPixel*>>& pixels)
+void vtkFisheyeDisplacementGrid::LayoutExact(std::vector<std::pair<int, ExactPixel*>>& pixels)
 {
+  const std::vector<vtkFisheyeLensProfile::Singularity> singularities =
+    this->Profile->GetSingularities();
   const vtkFisheyeSliceFrame& frame = this->Frame;
   const int* local = frame.GetLocalExtent();
   this->Exact.assign(this->NumberOfV, std::vector<ExactPixel>());
   const double px = frame.GetPixelSize();
 
   // The pixels within each singularity's disc, once each.
-  for (const Singularity& s : singularities)
+  for (const vtkFisheyeLensProfile::Singularity& s : singularities)
   {
     const double ci = frame.UToIndex(s.U) - local[0];
     const double cj = frame.VToIndex(s.V) - local[2];
@@ -257,7 +257,7 @@ void vtkFisheyeDisplacementGrid::LayoutExact(
 
 //------------------------------------------------------------------------------
 void vtkFisheyeDisplacementGrid::EvaluateExact(const std::pair<int, ExactPixel*>* pixels, int n,
-  const Mapping& mapping, double* u, double* v, double* pu, double* pv) const
+  double* u, double* v, double* pu, double* pv) const
 {
   const vtkFisheyeSliceFrame& frame = this->Frame;
   const int* local = frame.GetLocalExtent();
@@ -266,45 +266,13 @@ void vtkFisheyeDisplacementGrid::EvaluateExact(const std::pair<int, ExactPixel*>
     u[k] = frame.IndexToU(local[0] + pixels[k].second->Column);
     v[k] = frame.IndexToV(local[2] + pixels[k].first);
   }
-  mapping(n, u, v, pu, pv);
+  this->Profile->Map(n, u, v, pu, pv);
   for (int k = 0; k < n; ++k)
   {
     ExactPixel& e = *pixels[k].second;
     e.Position[0] = static_cast<float>(frame.UToIndex(pu[k]) - local[0]);
     e.Position[1] = static_cast<float>(frame.VToIndex(pv[k]) - local[2]);
   }
-}
-
-//------------------------------------------------------------------------------
-std::vector<vtkFisheyeDisplacementGrid::Singularity>
-vtkFisheyeDisplacementGrid::ThinPlateSplineSingularities(const vtkFisheyeLensLandmarks& landmarks)
-{
-  // Ring landmarks: 5 px. Border landmarks carry large weights only when the lens reaches
-  // them: 12 px for those within 20 px of the outer fixed ring, none for the others. Measured
-  // by TestFisheyeDisplacementGrid. The lens centre and px are read off the rings.
-  const double* east = landmarks.GetSource(24);
-  const double* west = landmarks.GetSource(28);
-  const double cu = 0.5 * (east[0] + west[0]);
-  const double cv = 0.5 * (east[1] + west[1]);
-  const auto distance = [&](int i)
-  { return std::hypot(landmarks.GetSource(i)[0] - cu, landmarks.GetSource(i)[1] - cv); };
-  const double farRing = distance(16);
-  const double px = (farRing - distance(8)) /
-    (vtkFisheyeLensLandmarks::FarRingOffsetPixels - vtkFisheyeLensLandmarks::NearRingOffsetPixels);
-  std::vector<Singularity> singularities;
-  for (int i = 0; i < vtkFisheyeLensLandmarks::NumberOfLandmarks; ++i)
-  {
-    const double* p = landmarks.GetSource(i);
-    if (i >= 8)
-    {
-      singularities.push_back(Singularity{ p[0], p[1], 5.0 });
-    }
-    else if (distance(i) <= farRing + 20.0 * px)
-    {
-      singularities.push_back(Singularity{ p[0], p[1], 12.0 });
-    }
-  }
-  return singularities;
 }
 
 //------------------------------------------------------------------------------
@@ -355,7 +323,7 @@ bool vtkFisheyeDisplacementGrid::LayoutLevel(
 
 //------------------------------------------------------------------------------
 void vtkFisheyeDisplacementGrid::EvaluateLevelRow(
-  Level& level, int nj, const Mapping& mapping, double* u, double* v, double* pu, double* pv) const
+  Level& level, int nj, double* u, double* v, double* pu, double* pv) const
 {
   const int* local = this->Frame.GetLocalExtent();
   const vtkFisheyeSliceFrame& frame = this->Frame;
@@ -367,7 +335,7 @@ void vtkFisheyeDisplacementGrid::EvaluateLevelRow(
     u[ni] = frame.IndexToU(local[0] + level.Pixel0[0] + (ni - 1.0) * level.Step[0]);
     v[ni] = vj;
   }
-  mapping(nu, u, v, pu, pv);
+  this->Profile->Map(nu, u, v, pu, pv);
   float* d = level.Displacement.data() + 2 * static_cast<size_t>(nj) * nu;
   for (int ni = 0; ni < nu; ++ni)
   {
@@ -419,8 +387,14 @@ void vtkFisheyeDisplacementGrid::InterpolateRow(
 }
 
 //------------------------------------------------------------------------------
-void vtkFisheyeDisplacementGrid::ComputeRow(int row, float* positions) const
+void vtkFisheyeDisplacementGrid::ComputeSpan(int row, float* positions, int& first, int& last) const
 {
+  this->Profile->GetRowSpan(row, first, last);
+  if (this->Levels.empty())
+  {
+    this->EvaluateSpan(row, first, last, positions);
+    return;
+  }
   // The levels' spans of a row are nested intervals: the finest first, then each coarser
   // level on what is left of its span on either side.
   int covered0 = 0, covered1 = 0;
@@ -448,6 +422,49 @@ void vtkFisheyeDisplacementGrid::ComputeRow(int row, float* positions) const
   {
     positions[2 * e.Column] = e.Position[0];
     positions[2 * e.Column + 1] = e.Position[1];
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkFisheyeDisplacementGrid::ComputeRow(int row, float* positions) const
+{
+  int first, last;
+  this->ComputeSpan(row, positions, first, last);
+  const float rowF = static_cast<float>(row);
+  const auto identity = [&](int i0, int i1)
+  {
+    for (int i = i0; i < i1; ++i)
+    {
+      positions[2 * i] = static_cast<float>(i);
+      positions[2 * i + 1] = rowF;
+    }
+  };
+  identity(0, first);
+  identity(std::max(first, last), this->NumberOfU);
+}
+
+//------------------------------------------------------------------------------
+void vtkFisheyeDisplacementGrid::EvaluateSpan(int row, int first, int last, float* positions) const
+{
+  constexpr int Chunk = 128;
+  double u[Chunk], v[Chunk], pu[Chunk], pv[Chunk];
+  const vtkFisheyeSliceFrame& frame = this->Frame;
+  const int* local = frame.GetLocalExtent();
+  const double rowV = frame.IndexToV(local[2] + row);
+  for (int i0 = first; i0 < last; i0 += Chunk)
+  {
+    const int n = std::min(Chunk, last - i0);
+    for (int k = 0; k < n; ++k)
+    {
+      u[k] = frame.IndexToU(local[0] + i0 + k);
+      v[k] = rowV;
+    }
+    this->Profile->Map(n, u, v, pu, pv);
+    for (int k = 0; k < n; ++k)
+    {
+      positions[2 * (i0 + k)] = static_cast<float>(frame.UToIndex(pu[k]) - local[0]);
+      positions[2 * (i0 + k) + 1] = static_cast<float>(frame.VToIndex(pv[k]) - local[2]);
+    }
   }
 }
 

@@ -1,25 +1,28 @@
 /**
  * @class   vtkFisheyeDisplacementGrid
- * @brief   A lens mapping sampled on two node grids and interpolated per pixel (fast path).
+ * @brief   Serves a lens profile's positions per pixel: node grids (fast path) or exactly.
  *
- * Evaluating the thin-plate spline at every pixel costs 32 kernel evaluations per pixel. The
- * spline's displacement is smooth away from its landmarks, so it is evaluated once per lens
- * change on nodes only, on nested grids: every 4 px over the square around the lens centre that
- * holds the disc of radius R + 100 px, every 16 px over the square holding R + 400 px, every
- * 32 px over the rest of the slice (the spline flattens out away from the lens; the levels were
- * chosen by measuring the error, TestFisheyeDisplacementGrid). Each pixel's displacement is the
- * Catmull-Rom (C1, interpolating) cubic interpolation of the finest grid it lies in, separable:
- * once per row along v, then per pixel along u with tabulated weights. Near its landmarks the
- * spline's curvature has a logarithmic singularity that no cubic follows, so the pixels within a
- * few pixels of each "singular point" (the landmarks) are evaluated exactly. Steps are in pixels of
- * the smaller spacing ("px"), so anisotropic slices get proportionally more nodes along the coarser
- * axis. With the thesis landmarks this stays within 0.05 px of the exact spline everywhere
- * (measured by the tests and the benchmark).
+ * vtkFisheyeDisplacementGrid gives, row by row, where the pixels of a lensed slice sample the
+ * input, for a vtkFisheyeLensProfile, in the way the profile asks for:
  *
+ * - Grid levels (the thesis spline: 32 kernel evaluations per pixel would be slow, and its
+ *   displacement is smooth away from its landmarks): the mapping is evaluated once per lens
+ *   change on nodes only, on the profile's nested grids (GetGridLevels(): e.g. every 4 px near
+ *   the lens, coarser further out). Each pixel's displacement is the Catmull-Rom (C1,
+ *   interpolating) cubic interpolation of the finest grid it lies in, separable: once per row
+ *   along v, then per pixel along u with tabulated weights. The pixels within a few pixels of
+ *   the profile's singular points (GetSingularities(), where no cubic follows the mapping) are
+ *   evaluated exactly. Steps are in pixels of the smaller spacing ("px"), so anisotropic slices
+ *   get proportionally more nodes along the coarser axis.
+ * - No grid levels (the radial profiles, whose mapping costs a square root): the mapping is
+ *   evaluated exactly at each pixel of the row's span (GetRowSpan()), and nothing is built.
+ *
+ * Either way only the row's span is computed; outside it the profile is exactly the identity.
  * Positions come out as continuous slice-local indices (0 .. nu - 1, 0 .. nv - 1) ready for
- * vtkFisheyeSliceResampler. The interpolation along u has an AVX2 version chosen by Build() at run
- * time (vtkFisheyeSimd) that gives the scalar loop's positions bit for bit. Pure maths: no pipeline
- * code; ComputeRow() is read-only and safe to call from several threads.
+ * vtkFisheyeSliceResampler. The interpolation along u has an AVX2 version chosen by Build() at
+ * run time (vtkFisheyeSimd) that gives the scalar loop's positions bit for bit. Pure maths: no
+ * pipeline code; ComputeSpan() and ComputeRow() are read-only and safe to call from several
+ * threads. The profile must outlive the grid's use.
  */
 
 #ifndef vtkFisheyeDisplacementGrid_h
@@ -28,46 +31,30 @@
 #include "FisheyeLensFiltersModule.h" // for export macro
 #include "vtkFisheyeSliceFrame.h"     // for vtkFisheyeSliceFrame member
 
-#include <functional> // for std::function
-#include <utility>    // for std::pair
-#include <vector>     // for std::vector
+#include <utility> // for std::pair
+#include <vector>  // for std::vector
 
-class vtkFisheyeLensLandmarks;
+class vtkFisheyeLensProfile;
 
 class FISHEYELENSFILTERS_EXPORT vtkFisheyeDisplacementGrid
 {
 public:
   /**
-   * Sampling direction of a lens, for n points: (outU[k], outV[k]) = where the output point
-   * (u[k], v[k]) samples the input.
+   * Prepare serving `profile` (set up with its lens and slice frame) on up to `threads` threads
+   * (0 = all): evaluate its grid levels' nodes and exact pixels, if it has grid levels.
    */
-  using Mapping =
-    std::function<void(int n, const double* u, const double* v, double* outU, double* outV)>;
-
-  /** A point (u, v) near which the mapping is evaluated exactly, within RadiusPixels px. */
-  struct Singularity
-  {
-    double U;
-    double V;
-    double RadiusPixels;
-  };
+  void Build(const vtkFisheyeLensProfile& profile, int threads);
 
   /**
-   * Evaluate `mapping` on the nodes for a lens centred at (centerU, centerV) with radius
-   * `radius` (world units) on `frame`'s slice, and exactly around `singularities`, on up to
-   * `threads` threads (0 = all).
+   * Positions (2 floats per pixel, u fastest, indexed by column) of the pixels [first, last) of
+   * slice-local row `row` that the lens may move (the profile's GetRowSpan()); the other entries
+   * of `positions` are left as they are.
    */
-  void Build(const Mapping& mapping, const vtkFisheyeSliceFrame& frame, double centerU,
-    double centerV, double radius, const std::vector<Singularity>& singularities, int threads);
+  void ComputeSpan(int row, float* positions, int& first, int& last) const;
 
   /**
-   * The singular points of the thesis spline: its landmarks' sources.
-   */
-  static std::vector<Singularity> ThinPlateSplineSingularities(
-    const vtkFisheyeLensLandmarks& landmarks);
-
-  /**
-   * Positions (2 floats per pixel, u fastest) of the pixels of slice-local row `row`.
+   * Positions of every pixel of row `row`: ComputeSpan(), and the pixels' own positions (the
+   * identity) outside the span.
    */
   void ComputeRow(int row, float* positions) const;
 
@@ -94,15 +81,16 @@ private:
   // Set up a level's nodes and weights (false: the level covers no pixel), then evaluate its
   // node row nj into Displacement (u, v, pu, pv: buffers of Nodes[0] doubles).
   bool LayoutLevel(Level& level, int step, double reach, double ci, double cj) const;
-  void EvaluateLevelRow(Level& level, int nj, const Mapping& mapping, double* u, double* v,
-    double* pu, double* pv) const;
+  void EvaluateLevelRow(Level& level, int nj, double* u, double* v, double* pu, double* pv) const;
   // Set up the exact pixels (Exact) and list them with their rows, then evaluate n of them.
-  void LayoutExact(const std::vector<Singularity>& singularities,
-    std::vector<std::pair<int, ExactPixel*>>& pixels);
-  void EvaluateExact(const std::pair<int, ExactPixel*>* pixels, int n, const Mapping& mapping,
-    double* u, double* v, double* pu, double* pv) const;
+  void LayoutExact(std::vector<std::pair<int, ExactPixel*>>& pixels);
+  void EvaluateExact(const std::pair<int, ExactPixel*>* pixels, int n, double* u, double* v,
+    double* pu, double* pv) const;
+  // No grid levels: the profile evaluated at the pixels [first, last) of a row.
+  void EvaluateSpan(int row, int first, int last, float* positions) const;
   void InterpolateRow(const Level& level, int row, int first, int last, float* positions) const;
 
+  const vtkFisheyeLensProfile* Profile = nullptr;
   vtkFisheyeSliceFrame Frame;
   int NumberOfU = 0;
   int NumberOfV = 0;

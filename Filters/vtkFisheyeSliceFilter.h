@@ -1,12 +1,16 @@
 /**
  * @class   vtkFisheyeSliceFilter
- * @brief   Fish-eye lens on an axis-aligned slice of an image (thesis thin-plate-spline lens).
+ * @brief   Fish-eye lens on an axis-aligned slice of an image (thesis spline or radial profiles).
  *
- * vtkFisheyeSliceFilter magnifies a disc of an image slice in place while keeping its context,
- * as the thesis "Fish-eye lens for CT slice views" does: 32 landmarks (vtkFisheyeLensLandmarks)
- * define a 2D thin-plate spline (vtkFisheyeThinPlateSplineMapping, R2LogR, sigma 1) solved in
- * slice-local coordinates, and an output point p shows the input at T(p). Points that map
- * outside the slice take the nearest edge sample's value.
+ * vtkFisheyeSliceFilter magnifies a disc of an image slice in place while keeping its context.
+ * The lens profile (vtkFisheyeLensProfile) says where each output point p samples the input:
+ * - Thesis TPS (default), the thesis "Fish-eye lens for CT slice views": 32 landmarks
+ *   (vtkFisheyeLensLandmarks) define a 2D thin-plate spline (R2LogR, sigma 1) solved in
+ *   slice-local coordinates; it moves the whole slice a little;
+ * - Linear, Gaussian, Sarkar-Brown (vtkFisheyeRadialLensProfile): round lenses with centre
+ *   magnification Magnification that leave every point at or beyond Radius exactly as it is
+ *   (copied, bit for bit).
+ * Points that map outside the slice take the nearest edge sample's value.
  *
  * Properties:
  * - SliceOrientation (XY, YZ, XZ) and SliceIndex (index along the normal; default the middle
@@ -15,6 +19,11 @@
  *   of the slice's bounds), Radius and InnerRadius (world units; defaults
  *   R = min(80 px, 0.4 L), Ri = R * 70 / 80 with px the smaller in-plane spacing and L the
  *   smaller in-plane side of the slice's bounds). Ri < R magnifies, Ri == R is the identity;
+ * - Profile and Magnification (the radial profiles' centre magnification, >= 1, default 2;
+ *   for Linear and Gaussian InnerRadius is the radius of the flat top of uniform magnification);
+ * - SourceCoordinates: adds the point arrays FisheyeSourcePoint (the world position in the
+ *   input that each output point shows) and FisheyeMagnification (the local areal
+ *   magnification 1 / |det J| of the output -> input mapping);
  * - Interpolation (nearest, linear, cubic);
  * - OutputMode: Slice (the one slice at SliceIndex, lying exactly on the input), Volume (every
  *   slice along the normal warped by the same 2D lens) or Slice in Volume (the input volume with
@@ -48,9 +57,13 @@
 #define vtkFisheyeSliceFilter_h
 
 #include "FisheyeLensFiltersModule.h" // for export macro
+#include "vtkFisheyeLensConstants.h"  // for the enumerations and defaults
 #include "vtkImageAlgorithm.h"
+#include "vtkSmartPointer.h" // for vtkSmartPointer member
 
 #include <memory> // for std::unique_ptr
+
+class vtkFisheyeLensProfile;
 
 class FISHEYELENSFILTERS_EXPORT vtkFisheyeSliceFilter : public vtkImageAlgorithm
 {
@@ -59,25 +72,34 @@ public:
   vtkTypeMacro(vtkFisheyeSliceFilter, vtkImageAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
+  // The values are vtkFisheyeLensConstants' (one place for the plugin's enumerations).
   enum SliceOrientations
   {
-    SLICE_XY = 0,
-    SLICE_YZ = 1,
-    SLICE_XZ = 2
+    SLICE_XY = vtkFisheyeLensConstants::SLICE_XY,
+    SLICE_YZ = vtkFisheyeLensConstants::SLICE_YZ,
+    SLICE_XZ = vtkFisheyeLensConstants::SLICE_XZ
   };
 
   enum OutputModes
   {
-    OUTPUT_SLICE = 0,
-    OUTPUT_VOLUME = 1,
-    OUTPUT_SLICE_IN_VOLUME = 2
+    OUTPUT_SLICE = vtkFisheyeLensConstants::OUTPUT_SLICE,
+    OUTPUT_VOLUME = vtkFisheyeLensConstants::OUTPUT_VOLUME,
+    OUTPUT_SLICE_IN_VOLUME = vtkFisheyeLensConstants::OUTPUT_SLICE_IN_VOLUME
   };
 
   enum Interpolations
   {
-    INTERPOLATION_NEAREST = 0,
-    INTERPOLATION_LINEAR = 1,
-    INTERPOLATION_CUBIC = 2
+    INTERPOLATION_NEAREST = vtkFisheyeLensConstants::INTERPOLATION_NEAREST,
+    INTERPOLATION_LINEAR = vtkFisheyeLensConstants::INTERPOLATION_LINEAR,
+    INTERPOLATION_CUBIC = vtkFisheyeLensConstants::INTERPOLATION_CUBIC
+  };
+
+  enum Profiles
+  {
+    PROFILE_THESIS_TPS = vtkFisheyeLensConstants::PROFILE_THESIS_TPS,
+    PROFILE_LINEAR = vtkFisheyeLensConstants::PROFILE_LINEAR,
+    PROFILE_GAUSSIAN = vtkFisheyeLensConstants::PROFILE_GAUSSIAN,
+    PROFILE_SARKAR_BROWN = vtkFisheyeLensConstants::PROFILE_SARKAR_BROWN
   };
 
   ///@{
@@ -120,8 +142,10 @@ public:
 
   ///@{
   /**
-   * Inner radius Ri in world units, 0 < Ri <= R: the input disc of radius Ri is shown inside
-   * the lens disc of radius R. Default (until set): R * 70 / 80.
+   * Inner radius Ri in world units. Thesis TPS (0 < Ri <= R): the input disc of radius Ri is
+   * shown inside the lens disc of radius R. Linear and Gaussian (0 < Ri < R): the radius of the
+   * flat top, shown at uniform magnification Magnification. Unused by Sarkar-Brown. Default
+   * (until set): R * 70 / 80.
    */
   void SetInnerRadius(double innerRadius);
   vtkGetMacro(InnerRadius, double);
@@ -143,6 +167,59 @@ public:
   static bool GetLensDefaults(int orientation, const int extent[6], const double origin[3],
     const double spacing[3], int& sliceIndex, double center[3], double& radius,
     double& innerRadius);
+
+  ///@{
+  /**
+   * The lens profile (vtkFisheyeLensConstants::Profile): Thesis TPS (default), Linear, Gaussian
+   * or Sarkar-Brown.
+   */
+  vtkSetClampMacro(Profile, int, PROFILE_THESIS_TPS, PROFILE_SARKAR_BROWN);
+  vtkGetMacro(Profile, int);
+  ///@}
+
+  ///@{
+  /**
+   * Centre magnification M of the radial profiles, in [1, 16], default 2 (1: the identity).
+   * Linear and Gaussian show the flat top (r <= InnerRadius) at uniform magnification M;
+   * Sarkar-Brown uses the distortion d = M - 1. Thesis TPS ignores it (its magnification
+   * follows from Radius and InnerRadius). NaN is reported at the next update.
+   */
+  vtkSetClampMacro(Magnification, double, vtkFisheyeLensConstants::MinimumMagnification,
+    vtkFisheyeLensConstants::MaximumMagnification);
+  vtkGetMacro(Magnification, double);
+  ///@}
+
+  ///@{
+  /**
+   * When on, the output carries two more point arrays for the warped slices: FisheyeSourcePoint
+   * (3 doubles: the world position in the input that each output point shows, i.e. where it
+   * was sampled, clamped to the slice as the samples are) and FisheyeMagnification (1 double:
+   * the local areal magnification 1 / |det J| of the output -> input mapping; exactly 1 where a
+   * radial profile leaves the slice unchanged, M^2 at its centre). For radial profiles the
+   * magnification is exact; for the thesis spline it is the central difference of the sampled
+   * positions. In Volume and Slice in Volume modes the arrays cover the whole output (32 bytes
+   * per point). Default off.
+   */
+  vtkSetClampMacro(SourceCoordinates, vtkTypeBool, 0, 1);
+  vtkGetMacro(SourceCoordinates, vtkTypeBool);
+  vtkBooleanMacro(SourceCoordinates, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /**
+   * Read-out under the cursor: set a world point on the output slice (does not modify the
+   * filter: no re-execution), then GetProbeResult() says, for the lens of the last update,
+   * where that output point shows the input from: { on slice (1) or not (0), source x, y, z,
+   * nearest input voxel i, j, k, the input's value there (active scalars, else the first point
+   * array; component 0; NaN when there is none), areal magnification }. Off the slice, or
+   * before the first update, everything but the flag is NaN. With the lens off the source is
+   * the point itself.
+   */
+  void SetProbePoint(double x, double y, double z);
+  vtkGetVector3Macro(ProbePoint, double);
+  double* GetProbeResult() VTK_SIZEHINT(9); // ProbeResultSize
+  static constexpr int ProbeResultSize = 9;
+  ///@}
 
   ///@{
   /**
@@ -212,6 +289,11 @@ protected:
   double Center[3] = { 0.0, 0.0, 0.0 };
   double Radius = 1.0;
   double InnerRadius = 1.0;
+  int Profile = PROFILE_THESIS_TPS;
+  double Magnification = vtkFisheyeLensConstants::DefaultMagnification;
+  vtkTypeBool SourceCoordinates = 0;
+  double ProbePoint[3] = { 0.0, 0.0, 0.0 };
+  double ProbeResult[ProbeResultSize] = {};
   int Interpolation = INTERPOLATION_LINEAR;
   int OutputMode = OUTPUT_SLICE;
   vtkTypeBool LensEnabled = 1;
@@ -239,6 +321,20 @@ protected:
   // The arrays the filter wrote in its last updates, reused when nothing else holds them.
   struct OutputArrayPool;
   std::unique_ptr<OutputArrayPool> OutputArrays;
+
+  // The last update's lens (for the probe): its input, profile (null when the slice passed
+  // through unwarped), slice index and normal coordinate.
+  struct LastLens;
+  std::unique_ptr<LastLens> Last;
+
+  // One update, step by step (RequestData).
+  struct UpdateState;
+  bool DecideLens(UpdateState& u);
+  void AcquireOutputArrays(UpdateState& u);
+  void PrepareSliceInVolume(UpdateState& u);
+  bool WarpSlices(UpdateState& u);
+  void AddSourceCoordinates(UpdateState& u);
+  void FinishOutput(UpdateState& u);
 
 private:
   vtkFisheyeSliceFilter(const vtkFisheyeSliceFilter&) = delete;

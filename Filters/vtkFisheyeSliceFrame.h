@@ -19,15 +19,16 @@
 #define vtkFisheyeSliceFrame_h
 
 #include "FisheyeLensFiltersModule.h" // for export macro
+#include "vtkFisheyeLensConstants.h"  // for the orientation values
 
 class FISHEYELENSFILTERS_EXPORT vtkFisheyeSliceFrame
 {
 public:
   enum Orientation
   {
-    XY = 0,
-    YZ = 1,
-    XZ = 2
+    XY = vtkFisheyeLensConstants::SLICE_XY,
+    YZ = vtkFisheyeLensConstants::SLICE_YZ,
+    XZ = vtkFisheyeLensConstants::SLICE_XZ
   };
 
   vtkFisheyeSliceFrame() = default;

@@ -115,13 +115,13 @@ template <typename Access, int Mode>
 struct vtkFisheyeSliceResamplerRows
 {
   static void Run(const Access& a, const vtkFisheyeSliceResampler::Slice& s,
-    const vtkFisheyeSliceResampler::Slice& o, int row, const float* positions)
+    const vtkFisheyeSliceResampler::Slice& o, int row, int first, int last, const float* positions)
   {
     const int nu = s.NumberOfU;
     const int nv = s.NumberOfV;
     const int nc = a.NC;
     const vtkIdType outRow = o.Offset + row * o.StrideV;
-    for (int col = 0; col < nu; ++col)
+    for (int col = first; col < last; ++col)
     {
       const float x = ClampPosition(positions[2 * col], nu);
       const float y = ClampPosition(positions[2 * col + 1], nv);
@@ -263,11 +263,12 @@ void LinearScalarColumns(const LinearRow<T>& g, const float* positions, int firs
 }
 
 template <typename T>
-void LinearScalarRow(const vtkFisheyeSliceResampler& r, int row, const float* positions)
+void LinearScalarRow(
+  const vtkFisheyeSliceResampler& r, int row, int first, int last, const float* positions)
 {
   const LinearRow<T> g(vtkFisheyeSliceResamplerAccess::Raw<T>(r),
     vtkFisheyeSliceResamplerAccess::In(r), vtkFisheyeSliceResamplerAccess::Out(r), row);
-  LinearScalarColumns<T>(g, positions, 0, g.NU);
+  LinearScalarColumns<T>(g, positions, first, last);
 }
 
 #if FISHEYE_RESAMPLER_X86_SIMD
@@ -409,7 +410,7 @@ __attribute__((target("avx2"))) inline __m256 LoadSamples(
 // UnitU: the row's samples are contiguous (StrideU == 1), else StrideU apart.
 template <typename T, bool UnitU>
 __attribute__((target("avx2"))) void LinearRowAVX2(
-  const vtkFisheyeSliceResampler& r, int row, const float* positions)
+  const vtkFisheyeSliceResampler& r, int row, int first, int last, const float* positions)
 {
   const LinearRow<T> g(vtkFisheyeSliceResamplerAccess::Raw<T>(r),
     vtkFisheyeSliceResamplerAccess::In(r), vtkFisheyeSliceResamplerAccess::Out(r), row);
@@ -422,8 +423,8 @@ __attribute__((target("avx2"))) void LinearRowAVX2(
   const __m256i strideV = _mm256_set1_epi32(static_cast<int>(g.StrideV));
   const __m256i seven = _mm256_set1_epi32(7);
   const int windowLast = g.NU - 9; // windows p[0..7] and p[1..8] inside the row
-  int col = 0;
-  for (; col + 8 <= g.NU; col += 8)
+  int col = first;
+  for (; col + 8 <= last; col += 8)
   {
     // (x, y) pairs -> x0..x7, y0..y7.
     const __m256 a = _mm256_loadu_ps(positions + 2 * col);
@@ -477,7 +478,7 @@ __attribute__((target("avx2"))) void LinearRowAVX2(
     const __m256 v1 = _mm256_add_ps(v01, _mm256_mul_ps(fx, _mm256_sub_ps(v11, v01)));
     StoreSamples(g.Out + col, _mm256_add_ps(v0, _mm256_mul_ps(fy, _mm256_sub_ps(v1, v0))));
   }
-  LinearScalarColumns<T>(g, positions, col, g.NU);
+  LinearScalarColumns<T>(g, positions, col, last);
 }
 
 #endif
@@ -505,10 +506,43 @@ vtkFisheyeSliceResampler::RowFunction LinearVectorRowFunction(
 }
 
 template <typename T, int Mode>
-void TypedRow(const vtkFisheyeSliceResampler& r, int row, const float* positions)
+void TypedRow(
+  const vtkFisheyeSliceResampler& r, int row, int first, int last, const float* positions)
 {
   vtkFisheyeSliceResamplerRows<RawAccess<T>, Mode>::Run(vtkFisheyeSliceResamplerAccess::Raw<T>(r),
-    vtkFisheyeSliceResamplerAccess::In(r), vtkFisheyeSliceResamplerAccess::Out(r), row, positions);
+    vtkFisheyeSliceResamplerAccess::In(r), vtkFisheyeSliceResamplerAccess::Out(r), row, first, last,
+    positions);
+}
+
+// Columns [first, last) of a row copied unchanged (the identity, without resampling: exact for
+// every type, NaN and infinity included).
+template <typename T>
+void CopyColumns(const vtkFisheyeSliceResampler& r, int row, int first, int last)
+{
+  const RawAccess<T> a = vtkFisheyeSliceResamplerAccess::Raw<T>(r);
+  const vtkFisheyeSliceResampler::Slice& s = vtkFisheyeSliceResamplerAccess::In(r);
+  const vtkFisheyeSliceResampler::Slice& o = vtkFisheyeSliceResamplerAccess::Out(r);
+  const T* in = a.In + (s.Offset + row * s.StrideV + first * s.StrideU) * a.NC;
+  T* out = a.Out + (o.Offset + row * o.StrideV + first * o.StrideU) * a.NC;
+  const int n = last - first;
+  if (n <= 0)
+  {
+    return;
+  }
+  if (s.StrideU == 1 && o.StrideU == 1)
+  {
+    std::memcpy(out, in, static_cast<size_t>(n) * a.NC * sizeof(T));
+    return;
+  }
+  const vtkIdType si = s.StrideU * a.NC;
+  const vtkIdType so = o.StrideU * a.NC;
+  for (int k = 0; k < n; ++k, in += si, out += so)
+  {
+    for (int c = 0; c < a.NC; ++c)
+    {
+      out[c] = in[c];
+    }
+  }
 }
 
 template <typename T>
@@ -542,6 +576,7 @@ bool vtkFisheyeSliceResampler::Prepare(vtkDataArray* input, const Slice& inputSl
   const auto lastTuple = [](const Slice& s)
   { return s.Offset + (s.NumberOfU - 1) * s.StrideU + (s.NumberOfV - 1) * s.StrideV; };
   this->Typed = nullptr;
+  this->TypedCopy = nullptr;
   if (!input || !output || inputSlice.NumberOfU <= 0 || inputSlice.NumberOfV <= 0 ||
     outputSlice.NumberOfU != inputSlice.NumberOfU ||
     outputSlice.NumberOfV != inputSlice.NumberOfV ||
@@ -565,7 +600,8 @@ bool vtkFisheyeSliceResampler::Prepare(vtkDataArray* input, const Slice& inputSl
     switch (input->GetDataType())
     {
       vtkTemplateMacro(this->Typed = TypedRowFunction<VTK_TT>(
-                         interpolation, this->Components, inputSlice, outputSlice));
+                         interpolation, this->Components, inputSlice, outputSlice);
+                       this->TypedCopy = &CopyColumns<VTK_TT>);
       default:
         break;
     }
@@ -576,9 +612,16 @@ bool vtkFisheyeSliceResampler::Prepare(vtkDataArray* input, const Slice& inputSl
 //------------------------------------------------------------------------------
 void vtkFisheyeSliceResampler::ResampleRow(int row, const float* positions) const
 {
+  this->ResampleSpan(row, 0, this->In.NumberOfU, positions);
+}
+
+//------------------------------------------------------------------------------
+void vtkFisheyeSliceResampler::ResampleSpan(
+  int row, int first, int last, const float* positions) const
+{
   if (this->Typed)
   {
-    this->Typed(*this, row, positions);
+    this->Typed(*this, row, first, last, positions);
     return;
   }
   const GenericAccess a = vtkFisheyeSliceResamplerAccess::Generic(*this);
@@ -586,16 +629,31 @@ void vtkFisheyeSliceResampler::ResampleRow(int row, const float* positions) cons
   {
     case NEAREST:
       vtkFisheyeSliceResamplerRows<GenericAccess, NEAREST>::Run(
-        a, this->In, this->Out, row, positions);
+        a, this->In, this->Out, row, first, last, positions);
       break;
     case CUBIC:
       vtkFisheyeSliceResamplerRows<GenericAccess, CUBIC>::Run(
-        a, this->In, this->Out, row, positions);
+        a, this->In, this->Out, row, first, last, positions);
       break;
     default:
       vtkFisheyeSliceResamplerRows<GenericAccess, LINEAR>::Run(
-        a, this->In, this->Out, row, positions);
+        a, this->In, this->Out, row, first, last, positions);
       break;
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkFisheyeSliceResampler::CopySpan(int row, int first, int last) const
+{
+  if (this->TypedCopy)
+  {
+    this->TypedCopy(*this, row, first, last);
+    return;
+  }
+  for (int col = first; col < last; ++col)
+  {
+    this->Output->SetTuple(this->Out.Offset + row * this->Out.StrideV + col * this->Out.StrideU,
+      this->In.Offset + row * this->In.StrideV + col * this->In.StrideU, this->Input);
   }
 }
 

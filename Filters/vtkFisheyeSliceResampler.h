@@ -22,6 +22,7 @@
 #define vtkFisheyeSliceResampler_h
 
 #include "FisheyeLensFiltersModule.h" // for export macro
+#include "vtkFisheyeLensConstants.h"  // for the interpolation values
 #include "vtkType.h"                  // for vtkIdType
 
 class vtkDataArray;
@@ -32,9 +33,9 @@ class FISHEYELENSFILTERS_EXPORT vtkFisheyeSliceResampler
 public:
   enum Interpolation
   {
-    NEAREST = 0,
-    LINEAR = 1,
-    CUBIC = 2
+    NEAREST = vtkFisheyeLensConstants::INTERPOLATION_NEAREST,
+    LINEAR = vtkFisheyeLensConstants::INTERPOLATION_LINEAR,
+    CUBIC = vtkFisheyeLensConstants::INTERPOLATION_CUBIC
   };
 
   /**
@@ -62,6 +63,18 @@ public:
   void ResampleRow(int row, const float* positions) const;
 
   /**
+   * Fill the samples [first, last) of output row `row` from the positions of those columns
+   * (positions[2 * col], positions[2 * col + 1]); the same values as ResampleRow() gives them.
+   */
+  void ResampleSpan(int row, int first, int last, const float* positions) const;
+
+  /**
+   * Copy the samples [first, last) of input row `row` unchanged to the output row: what the
+   * identity shows, bit for bit for every type (no interpolation, no conversion).
+   */
+  void CopySpan(int row, int first, int last) const;
+
+  /**
    * Add output row `row`'s values (as ResampleRow() wrote them) to `range` (initialised for the
    * output's type and components); for arrays without the standard memory layout `range` is
    * marked invalid instead.
@@ -73,7 +86,8 @@ public:
    */
   bool IsThreadSafe() const { return this->Typed != nullptr; }
 
-  using RowFunction = void (*)(const vtkFisheyeSliceResampler&, int, const float*);
+  using RowFunction = void (*)(const vtkFisheyeSliceResampler&, int, int, int, const float*);
+  using CopyFunction = void (*)(const vtkFisheyeSliceResampler&, int, int, int);
 
 private:
   vtkDataArray* Input = nullptr;
@@ -85,6 +99,7 @@ private:
   const void* InPointer = nullptr;
   void* OutPointer = nullptr;
   RowFunction Typed = nullptr;
+  CopyFunction TypedCopy = nullptr;
 
   friend struct vtkFisheyeSliceResamplerAccess;
 };

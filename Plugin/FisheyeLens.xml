@@ -154,10 +154,12 @@
           </RequiredProperties>
         </DoubleRangeDomain>
         <Documentation>
-          Inner radius Ri in world units: the input disc of radius Ri is shown enlarged to the
-          lens disc of radius Radius. Smaller is stronger magnification; equal to Radius is no
-          magnification. Defaults to Radius * 70 / 80 (the thesis' 70 of 80 pixels). Must be
-          greater than 0 and not greater than Radius.
+          Inner radius Ri in world units. Thesis TPS: the input disc of radius Ri is shown
+          enlarged to the lens disc of radius Radius; smaller is stronger magnification, equal to
+          Radius is no magnification; greater than 0 and not greater than Radius. Linear and
+          Gaussian: the radius of the flat top shown at uniform Magnification; greater than 0
+          and less than Radius. Sarkar-Brown: unused. Defaults to Radius * 70 / 80 (the thesis'
+          70 of 80 pixels).
         </Documentation>
       </DoubleVectorProperty>
 
@@ -172,6 +174,86 @@
           lens settings are kept for when it is turned on again.
         </Documentation>
       </IntVectorProperty>
+
+      <IntVectorProperty name="Profile"
+                         label="Profile"
+                         command="SetProfile"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Thesis TPS" />
+          <Entry value="1" text="Linear" />
+          <Entry value="2" text="Gaussian" />
+          <Entry value="3" text="Sarkar-Brown" />
+        </EnumerationDomain>
+        <Documentation>
+          The lens' shape. Thesis TPS (the default): the thesis' thin-plate spline through 32
+          landmarks; the ring Radius shows the input ring Inner Radius; it moves the whole slice
+          a little (not local) and ignores Magnification. Linear and Gaussian: round lenses with
+          a flat top of radius Inner Radius shown at uniform magnification Magnification, then a
+          straight (Linear) or smooth raised-cosine (Gaussian) return to the unlensed slice at
+          Radius. Sarkar-Brown: the graphical fisheye of Sarkar and Brown with distortion
+          Magnification - 1 (Inner Radius unused). With Linear, Gaussian and Sarkar-Brown every
+          point at or beyond Radius is exactly the unlensed slice, and the lens costs about a
+          copy of the slice.
+        </Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="Magnification"
+                            label="Magnification"
+                            command="SetMagnification"
+                            number_of_elements="1"
+                            default_values="2">
+        <DoubleRangeDomain name="range" min="1" max="16" />
+        <Documentation>
+          Centre magnification of the Linear, Gaussian and Sarkar-Brown profiles, from 1 (no
+          magnification) to 16; default 2. Linear and Gaussian show their flat top (Inner
+          Radius) magnified uniformly by this factor. Thesis TPS ignores it: its magnification
+          follows from Radius and Inner Radius.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="SourceCoordinates"
+                         label="Source Coordinates"
+                         command="SetSourceCoordinates"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          When on, the output carries the point arrays FisheyeSourcePoint (the true world
+          position in the input that each output point shows) and FisheyeMagnification (the
+          local areal magnification there: 1 where the slice is unlensed, Magnification squared
+          at the centre of a radial lens). Hover read-outs, Probe Location and Plot Over Line on
+          the lens output then report where each value really comes from. Off by default (they
+          cost 32 bytes per output point).
+        </Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="ProbePoint"
+                            label="Probe Point"
+                            command="SetProbePoint"
+                            number_of_elements="3"
+                            default_values="0 0 0"
+                            panel_visibility="never">
+        <Documentation>
+          A world point on the output slice whose source Probe Result reports (for read-outs
+          under the cursor; setting it does not re-run the filter).
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="ProbeResult"
+                            command="GetProbeResult"
+                            number_of_elements="9"
+                            default_values="0 0 0 0 0 0 0 0 0"
+                            information_only="1">
+        <SimpleDoubleInformationHelper />
+        <Documentation>
+          Where the output point at Probe Point shows the input from, for the last update's
+          lens: on the slice (1) or not (0), the true world position x, y, z, the nearest input
+          voxel's indices i, j, k, the input's value there (active scalars, component 0) and the
+          local areal magnification.
+        </Documentation>
+      </DoubleVectorProperty>
 
       <IntVectorProperty name="Interpolation"
                          label="Interpolation"
@@ -248,6 +330,7 @@
       </PropertyGroup>
       <PropertyGroup label="Sampling">
         <Property name="Interpolation" />
+        <Property name="SourceCoordinates" />
       </PropertyGroup>
 
       <Hints>

@@ -7,8 +7,10 @@
 #include "vtkFisheyeLensLandmarks.h"
 #include "vtkFisheyeSliceFrame.h"
 #include "vtkFisheyeThinPlateSplineMapping.h"
+#include "vtkFisheyeThinPlateSplineProfile.h"
 
 #include <cstdlib>
+#include <string>
 #include <vector>
 
 using namespace FisheyeTest;
@@ -27,14 +29,17 @@ double MaxError(int nu, int nv, double su, double sv, double cuFraction, double 
   frame.GetBounds(b);
   const double cu = b[0] + cuFraction * (b[1] - b[0]);
   const double cv = b[2] + cvFraction * (b[3] - b[2]);
-  vtkFisheyeLensLandmarks lm;
-  lm.Compute(frame, cu, cv, radiusPx * px, innerPx * px);
-  vtkFisheyeThinPlateSplineMapping mapping;
-  mapping.SetLandmarks(lm);
+  vtkFisheyeThinPlateSplineProfile profile;
+  vtkFisheyeLensProfile::Lens lens;
+  lens.CenterU = cu;
+  lens.CenterV = cv;
+  lens.Radius = radiusPx * px;
+  lens.InnerRadius = innerPx * px;
+  std::string why;
+  profile.SetLens(frame, lens, why);
+  vtkFisheyeThinPlateSplineMapping& mapping = profile.GetMapping();
   vtkFisheyeDisplacementGrid grid;
-  grid.Build([&mapping](int n, const double* u, const double* v, double* pu, double* pv)
-    { mapping.Map(n, u, v, pu, pv); },
-    frame, cu, cv, radiusPx * px, vtkFisheyeDisplacementGrid::ThinPlateSplineSingularities(lm), 0);
+  grid.Build(profile, 0);
   nodes = grid.GetNumberOfNodes();
   std::vector<float> row(2 * static_cast<size_t>(nu));
   double worst = 0.0;

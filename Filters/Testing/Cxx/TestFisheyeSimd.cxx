@@ -13,6 +13,7 @@
 #include "vtkFisheyeSliceFrame.h"
 #include "vtkFisheyeSliceResampler.h"
 #include "vtkFisheyeThinPlateSplineMapping.h"
+#include "vtkFisheyeThinPlateSplineProfile.h"
 
 #include <cstdlib>
 #include <cstring>
@@ -178,14 +179,17 @@ std::vector<float> GridPositions(
   frame.GetBounds(b);
   const double cu = b[0] + cuFraction * (b[1] - b[0]);
   const double cv = b[2] + cvFraction * (b[3] - b[2]);
-  vtkFisheyeLensLandmarks lm;
-  lm.Compute(frame, cu, cv, radiusPx, innerPx);
-  vtkFisheyeThinPlateSplineMapping mapping;
-  mapping.SetLandmarks(lm);
+  vtkFisheyeThinPlateSplineProfile profile;
+  vtkFisheyeLensProfile::Lens lens;
+  lens.CenterU = cu;
+  lens.CenterV = cv;
+  lens.Radius = radiusPx;
+  lens.InnerRadius = innerPx;
+  std::string why;
+  profile.SetLens(frame, lens, why);
+  vtkFisheyeThinPlateSplineMapping& mapping = profile.GetMapping();
   vtkFisheyeDisplacementGrid grid;
-  grid.Build([&mapping](int n, const double* u, const double* v, double* pu, double* pv)
-    { mapping.Map(n, u, v, pu, pv); },
-    frame, cu, cv, radiusPx, vtkFisheyeDisplacementGrid::ThinPlateSplineSingularities(lm), 0);
+  grid.Build(profile, 0);
   std::vector<float> positions(2 * static_cast<size_t>(nu) * nv);
   for (int j = 0; j < nv; ++j)
   {
