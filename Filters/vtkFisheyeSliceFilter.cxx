@@ -16,6 +16,7 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMatrix3x3.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkSmartPointer.h"
@@ -443,6 +444,33 @@ vtkSmartPointer<vtkDataArray> TakeReusable(std::vector<vtkSmartPointer<vtkDataAr
   return nullptr;
 }
 
+// FisheyeSourcePoint and FisheyeMagnification of the identity on extent e: each point shows
+// itself, magnification 1.
+void FillIdentitySourceCoordinates(const int e[6], const double origin[3], const double spacing[3],
+  double* points, double* magnifications, int threads)
+{
+  vtkIdType strides[3];
+  AxisStrides(e, strides);
+  vtkFisheyeParallel::For(e[4], e[5] + 1, threads, 1,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType z = begin; z < end; ++z)
+      {
+        for (int y = e[2]; y <= e[3]; ++y)
+        {
+          vtkIdType t = (z - e[4]) * strides[2] + (y - e[2]) * strides[1];
+          for (int x = e[0]; x <= e[1]; ++x, ++t)
+          {
+            points[3 * t] = origin[0] + x * spacing[0];
+            points[3 * t + 1] = origin[1] + y * spacing[1];
+            points[3 * t + 2] = origin[2] + z * spacing[2];
+            magnifications[t] = 1.0;
+          }
+        }
+      }
+    });
+}
+
 // Clamp a continuous index to [0, n - 1] as vtkFisheyeSliceResampler does (NaN -> 0).
 double ClampToSlice(float x, int n)
 {
@@ -507,6 +535,21 @@ int vtkFisheyeSliceFilter::RequestData(
   if (!this->DecideLens(u))
   {
     PassThrough(u.Input, u.OutExtent, u.Output);
+    if (this->SourceCoordinates)
+    {
+      // The same arrays with the lens off, so that what reads them keeps working: identity.
+      vtkNew<vtkDoubleArray> points;
+      points->SetName(SourcePointName);
+      points->SetNumberOfComponents(3);
+      points->SetNumberOfTuples(u.Output->GetNumberOfPoints());
+      vtkNew<vtkDoubleArray> magnifications;
+      magnifications->SetName(MagnificationName);
+      magnifications->SetNumberOfTuples(u.Output->GetNumberOfPoints());
+      FillIdentitySourceCoordinates(u.OutExtent, u.Input->GetOrigin(), u.Input->GetSpacing(),
+        points->GetPointer(0), magnifications->GetPointer(0), this->NumberOfThreads);
+      u.Output->GetPointData()->AddArray(points);
+      u.Output->GetPointData()->AddArray(magnifications);
+    }
     return 1;
   }
   u.Grid.Build(*u.Profile, this->NumberOfThreads);
@@ -862,24 +905,7 @@ void vtkFisheyeSliceFilter::AddSourceCoordinates(UpdateState& u)
   // Slice in Volume: the identity everywhere first (the lens slice is overwritten below).
   if (u.SliceInVolumeMode)
   {
-    vtkFisheyeParallel::For(oe[4], oe[5] + 1, this->NumberOfThreads, 1,
-      [&](vtkIdType begin, vtkIdType end)
-      {
-        for (vtkIdType z = begin; z < end; ++z)
-        {
-          for (int y = oe[2]; y <= oe[3]; ++y)
-          {
-            vtkIdType t = (z - oe[4]) * strides[2] + (y - oe[2]) * strides[1];
-            for (int x = oe[0]; x <= oe[1]; ++x, ++t)
-            {
-              points[3 * t] = origin[0] + x * spacing[0];
-              points[3 * t + 1] = origin[1] + y * spacing[1];
-              points[3 * t + 2] = origin[2] + z * spacing[2];
-              magnifications[t] = 1.0;
-            }
-          }
-        }
-      });
+    FillIdentitySourceCoordinates(oe, origin, spacing, points, magnifications, this->NumberOfThreads);
   }
 
   // Without a closed form (the thesis spline) the magnification is 1 / |det J| of the sampled

@@ -216,6 +216,7 @@ public:
    * the point itself.
    */
   void SetProbePoint(double x, double y, double z);
+  void SetProbePoint(const double point[3]) { this->SetProbePoint(point[0], point[1], point[2]); }
   vtkGetVector3Macro(ProbePoint, double);
   double* GetProbeResult() VTK_SIZEHINT(9); // ProbeResultSize
   static constexpr int ProbeResultSize = 9;

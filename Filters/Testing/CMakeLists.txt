@@ -1,6 +1,7 @@
 # C++ tests of the lens maths and of vtkFisheyeSliceFilter (plain executables, one per file).
 set(fisheye_filter_tests
   TestFisheyeLensGeometry
+  TestFisheyeLensProfiles
   TestFisheyeDisplacementGrid
   TestFisheyeSliceFilter
   TestFisheyeOutputArrays

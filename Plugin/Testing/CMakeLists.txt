@@ -5,6 +5,7 @@
 #   Plugin.Python.Defaults                        defaults, output geometry, LensEnabled 0, input kept
 #   Plugin.Python.OrientationDefaults             a new SliceOrientation brings its lens defaults
 #   Plugin.Python.PoreMagnification.Small|Full    pore area factor vs an independent numpy TPS
+#   Plugin.Python.Profiles                        profiles, exact identity outside R, source arrays, probe
 #   Plugin.Python.Rendering                       view vs Data/Baseline/TestFisheyeRendering.png
 #   Plugin.Python.WidgetProxies                   lens widget proxies, Lens group, widget -> filter
 #   Plugin.XMLDocumentation                       every property documented, pvpython names
@@ -61,6 +62,8 @@ fisheye_add_pvpython_test(PoreMagnification.Full FisheyePhantomFull
   "${_fisheye_py}/TestFisheyePoreMagnification.py" "${_fisheye_plugin}" "${_fisheye_full}")
 
 # The lens widget's proxies, the Lens group, and a widget change reaching the filter.
+fisheye_add_pvpython_test(Profiles FisheyePhantomSmall
+  "${_fisheye_py}/TestFisheyeProfiles.py" "${_fisheye_plugin}" "${_fisheye_small}")
 fisheye_add_pvpython_test(WidgetProxies FisheyePhantomSmall
   "${_fisheye_py}/TestFisheyeWidgetProxies.py" "${_fisheye_plugin}" "${_fisheye_small}")
 

@@ -97,6 +97,40 @@ void TestBadLensParameters(vtkImageData* input)
   ExpectError(input, "infinite inner radius", "InnerRadius",
     [&](vtkFisheyeSliceFilter* f) { lens(f, 25, 20, 8, inf); });
 
+  // The radial profiles: InnerRadius is the flat top (< Radius), Magnification must be finite
+  // (the setter clamps finite values to [1, 16]; NaN passes the clamp and is reported).
+  for (int profile : { vtkFisheyeSliceFilter::PROFILE_LINEAR, vtkFisheyeSliceFilter::PROFILE_GAUSSIAN })
+  {
+    const std::string name = vtkFisheyeLensConstants::GetProfileName(profile);
+    ExpectError(input, name + ": inner radius == radius", "InnerRadius",
+      [&](vtkFisheyeSliceFilter* f)
+      {
+        lens(f, 25, 20, 8, 8);
+        f->SetProfile(profile);
+      });
+  }
+  for (int profile : { vtkFisheyeSliceFilter::PROFILE_LINEAR, vtkFisheyeSliceFilter::PROFILE_GAUSSIAN,
+         vtkFisheyeSliceFilter::PROFILE_SARKAR_BROWN })
+  {
+    const std::string name = vtkFisheyeLensConstants::GetProfileName(profile);
+    ExpectError(input, name + ": NaN magnification", "Magnification",
+      [&](vtkFisheyeSliceFilter* f)
+      {
+        lens(f, 25, 20, 8, 6);
+        f->SetProfile(profile);
+        f->SetMagnification(nan);
+      });
+  }
+  {
+    vtkNew<vtkFisheyeSliceFilter> f;
+    f->SetMagnification(0.2);
+    Check(f->GetMagnification() == 1.0, "Magnification below 1 clamped to 1");
+    f->SetMagnification(100.0);
+    Check(f->GetMagnification() == 16.0, "Magnification above 16 clamped to 16");
+    f->SetProfile(9);
+    Check(f->GetProfile() == vtkFisheyeSliceFilter::PROFILE_SARKAR_BROWN, "Profile clamped");
+  }
+
   // Lens entirely off the slice: a warning, the unwarped slice.
   Outcome off = Run(input, [&](vtkFisheyeSliceFilter* f) { lens(f, 200, 20, 8, 6); });
   Check(off.Log->WarningMentions("Center") && off.Log->Errors.empty(),
