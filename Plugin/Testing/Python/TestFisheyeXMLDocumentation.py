@@ -5,10 +5,12 @@
 Fails when
 - the proxy or any property that is not information_only lacks a non-empty <Documentation>;
 - the pvpython names (ParaView makes them from the XML label, keeping letters, digits and '_')
-  are not exactly the ones issue 2 asks for, or two properties get the same name;
+  are not exactly the ones issues 2 and 11 ask for, or two properties get the same name;
 - the enumerations and defaults differ from the documented ones
   (SliceOrientation XY|YZ|XZ = XY, Interpolation Nearest|Linear|Cubic = Linear,
-  OutputMode Slice|Volume|Slice in Volume = Slice, LensEnabled boolean = 1);
+  OutputMode Slice|Volume|Slice in Volume = Slice, LensEnabled boolean = 1,
+  Profile Thesis TPS|Linear|Gaussian|Sarkar-Brown = Thesis TPS, Magnification 2 in [1, 16],
+  SourceCoordinates boolean = 0);
 - SliceIndex, Center, Radius or InnerRadius do not take their defaults from the input
   (a range domain fed by an information_only property).
 """
@@ -20,11 +22,14 @@ import xml.etree.ElementTree as ET
 PROPERTY_TAGS = {"IntVectorProperty", "DoubleVectorProperty", "StringVectorProperty",
                  "IdTypeVectorProperty", "InputProperty", "ProxyProperty"}
 EXPECTED_NAMES = {"Input", "SliceOrientation", "SliceIndex", "Center", "Radius", "InnerRadius",
-                  "Interpolation", "OutputMode", "LensEnabled", "NumberOfThreads"}
+                  "Interpolation", "OutputMode", "LensEnabled", "NumberOfThreads", "Profile",
+                  "Magnification", "SourceCoordinates", "ProbePoint"}
 EXPECTED_ENUMS = {
     "SliceOrientation": ([("0", "XY"), ("1", "YZ"), ("2", "XZ")], "0"),
     "Interpolation": ([("0", "Nearest"), ("1", "Linear"), ("2", "Cubic")], "1"),
     "OutputMode": ([("0", "Slice"), ("1", "Volume"), ("2", "Slice in Volume")], "0"),
+    "Profile": ([("0", "Thesis TPS"), ("1", "Linear"), ("2", "Gaussian"), ("3", "Sarkar-Brown")],
+                "0"),
 }
 INPUT_DERIVED = {"SliceIndex": "IntRangeDomain", "Center": "DoubleRangeDomain",
                  "Radius": "DoubleRangeDomain", "InnerRadius": "DoubleRangeDomain"}
@@ -92,6 +97,14 @@ for proxy in proxies:
     enabled = names.get("LensEnabled")
     check(enabled is not None and enabled.find("BooleanDomain") is not None
           and enabled.get("default_values") == "1", "LensEnabled is a boolean, default 1")
+    coordinates = names.get("SourceCoordinates")
+    check(coordinates is not None and coordinates.find("BooleanDomain") is not None
+          and coordinates.get("default_values") == "0", "SourceCoordinates is a boolean, default 0")
+    magnification = names.get("Magnification")
+    domain = magnification.find("DoubleRangeDomain") if magnification is not None else None
+    check(magnification is not None and magnification.get("default_values") == "2"
+          and domain is not None and domain.get("min") == "1" and domain.get("max") == "16",
+          "Magnification default 2, range [1, 16]")
     threads = names.get("NumberOfThreads")
     check(threads is not None and threads.get("default_values") == "0",
           "NumberOfThreads default 0 (all cores)")
