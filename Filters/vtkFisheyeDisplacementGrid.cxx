@@ -195,8 +195,8 @@ void vtkFisheyeDisplacementGrid::Build(const vtkFisheyeLensProfile& profile, int
         {
           const size_t first = static_cast<size_t>(item - rows) * ExactChunk;
           const size_t last = std::min(exact.size(), first + ExactChunk);
-          this->EvaluateExact(exact.data() + first, static_cast<int>(last - first), b,
-            b + widest, b + 2 * widest, b + 3 * widest);
+          this->EvaluateExact(exact.data() + first, static_cast<int>(last - first), b, b + widest,
+            b + 2 * widest, b + 3 * widest);
         }
       }
     });

@@ -171,8 +171,7 @@ double vtkFisheyeLinearLensProfile::Scale(double r) const
 //------------------------------------------------------------------------------
 double vtkFisheyeLinearLensProfile::Slope(double r) const
 {
-  return r <= this->Parameters.InnerRadius ? 1.0 / this->Parameters.Magnification
-                                           : this->RampSlope;
+  return r <= this->Parameters.InnerRadius ? 1.0 / this->Parameters.Magnification : this->RampSlope;
 }
 
 //------------------------------------------------------------------------------

@@ -44,7 +44,10 @@ public:
   bool IsInside(double u, double v) const;
 
   /** The source radius s(r) for an output radius r >= 0. */
-  double SourceRadius(double r) const { return r < this->Parameters.Radius ? r * this->Scale(r) : r; }
+  double SourceRadius(double r) const
+  {
+    return r < this->Parameters.Radius ? r * this->Scale(r) : r;
+  }
 
   ///@{
   /**

@@ -315,7 +315,8 @@ int vtkFisheyeSliceFilter::RequestInformation(
   }
   const double r = IsEmptyExtent(whole) ? 0.0 : DefaultRadius(frame);
   this->RadiusDefault[0] = this->RadiusDefault[1] = r;
-  this->InnerRadiusDefault[0] = this->InnerRadiusDefault[1] = r * vtkFisheyeLensConstants::DefaultInnerRadiusRatio;
+  this->InnerRadiusDefault[0] = this->InnerRadiusDefault[1] =
+    r * vtkFisheyeLensConstants::DefaultInnerRadiusRatio;
 
   int outWhole[6];
   std::copy(whole, whole + 6, outWhole);
@@ -691,8 +692,8 @@ void vtkFisheyeSliceFilter::AcquireOutputArrays(UpdateState& u)
     {
       continue; // replaced by this filter's own (SourceCoordinates)
     }
-    vtkSmartPointer<vtkDataArray> out = TakeReusable(u.Candidates, in->GetName(),
-      in->GetClassName(), in->GetNumberOfComponents(), outTuples, in);
+    vtkSmartPointer<vtkDataArray> out = TakeReusable(
+      u.Candidates, in->GetName(), in->GetClassName(), in->GetNumberOfComponents(), outTuples, in);
     if (!out)
     {
       out = vtkSmartPointer<vtkDataArray>::Take(in->NewInstance());
@@ -793,7 +794,8 @@ bool vtkFisheyeSliceFilter::WarpSlices(UpdateState& u)
   {
     u.Ranges[a].Initialize(u.OutArrays[a]->GetDataType(), u.OutArrays[a]->GetNumberOfComponents());
   }
-  const std::vector<vtkFisheyeArrayRange> emptyRanges(u.Ranges.begin(), u.Ranges.begin() + u.NumberOfWarped);
+  const std::vector<vtkFisheyeArrayRange> emptyRanges(
+    u.Ranges.begin(), u.Ranges.begin() + u.NumberOfWarped);
   std::mutex rangesMutex;
 
   // Per row: the lens' span resampled from the profile's positions, the rest copied as it is
@@ -868,8 +870,8 @@ bool vtkFisheyeSliceFilter::WarpSlices(UpdateState& u)
     resampleRows(sequential, sequentialArray, 1);
     if (u.NumberOfSlices > 1)
     {
-      this->UpdateProgress(static_cast<double>(std::min(u.NumberOfSlices, k0 + group)) /
-        u.NumberOfSlices);
+      this->UpdateProgress(
+        static_cast<double>(std::min(u.NumberOfSlices, k0 + group)) / u.NumberOfSlices);
     }
   }
   return true;
@@ -905,7 +907,8 @@ void vtkFisheyeSliceFilter::AddSourceCoordinates(UpdateState& u)
   // Slice in Volume: the identity everywhere first (the lens slice is overwritten below).
   if (u.SliceInVolumeMode)
   {
-    FillIdentitySourceCoordinates(oe, origin, spacing, points, magnifications, this->NumberOfThreads);
+    FillIdentitySourceCoordinates(
+      oe, origin, spacing, points, magnifications, this->NumberOfThreads);
   }
 
   // Without a closed form (the thesis spline) the magnification is 1 / |det J| of the sampled
@@ -992,7 +995,8 @@ void vtkFisheyeSliceFilter::FinishOutput(UpdateState& u)
   for (size_t a = 0; a < u.OutArrays.size(); ++a)
   {
     const int index = outPD->AddArray(u.OutArrays[a]);
-    for (int attribute = 0; attribute < vtkDataSetAttributes::NUM_ATTRIBUTES && a < u.NumberOfWarped; ++attribute)
+    for (int attribute = 0;
+         attribute < vtkDataSetAttributes::NUM_ATTRIBUTES && a < u.NumberOfWarped; ++attribute)
     {
       if (inPD->GetAbstractAttribute(attribute) == u.InArrays[a])
       {
@@ -1081,8 +1085,10 @@ double* vtkFisheyeSliceFilter::GetProbeResult()
   }
   // Clamped to the slice as the samples are.
   const int* local = frame.GetLocalExtent();
-  const double ci = std::max(0.0, std::min(frame.UToIndex(su) - local[0], frame.GetNumberOfU() - 1.0));
-  const double cj = std::max(0.0, std::min(frame.VToIndex(sv) - local[2], frame.GetNumberOfV() - 1.0));
+  const double ci =
+    std::max(0.0, std::min(frame.UToIndex(su) - local[0], frame.GetNumberOfU() - 1.0));
+  const double cj =
+    std::max(0.0, std::min(frame.VToIndex(sv) - local[2], frame.GetNumberOfV() - 1.0));
   su = frame.IndexToU(local[0] + ci);
   sv = frame.IndexToV(local[2] + cj);
   r[0] = 1.0;

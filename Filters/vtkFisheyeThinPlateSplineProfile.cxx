@@ -16,8 +16,7 @@ bool vtkFisheyeThinPlateSplineProfile::Initialize(std::string& why)
 {
   const Lens& lens = this->Parameters;
   std::ostringstream os;
-  if (!std::isfinite(lens.InnerRadius) || lens.InnerRadius <= 0.0 ||
-    lens.InnerRadius > lens.Radius)
+  if (!std::isfinite(lens.InnerRadius) || lens.InnerRadius <= 0.0 || lens.InnerRadius > lens.Radius)
   {
     os << "InnerRadius (" << lens.InnerRadius << ") must be > 0 and <= Radius (" << lens.Radius
        << ").";

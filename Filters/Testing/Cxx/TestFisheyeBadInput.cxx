@@ -99,7 +99,8 @@ void TestBadLensParameters(vtkImageData* input)
 
   // The radial profiles: InnerRadius is the flat top (< Radius), Magnification must be finite
   // (the setter clamps finite values to [1, 16]; NaN passes the clamp and is reported).
-  for (int profile : { vtkFisheyeSliceFilter::PROFILE_LINEAR, vtkFisheyeSliceFilter::PROFILE_GAUSSIAN })
+  for (int profile :
+    { vtkFisheyeSliceFilter::PROFILE_LINEAR, vtkFisheyeSliceFilter::PROFILE_GAUSSIAN })
   {
     const std::string name = vtkFisheyeLensConstants::GetProfileName(profile);
     ExpectError(input, name + ": inner radius == radius", "InnerRadius",
@@ -109,8 +110,8 @@ void TestBadLensParameters(vtkImageData* input)
         f->SetProfile(profile);
       });
   }
-  for (int profile : { vtkFisheyeSliceFilter::PROFILE_LINEAR, vtkFisheyeSliceFilter::PROFILE_GAUSSIAN,
-         vtkFisheyeSliceFilter::PROFILE_SARKAR_BROWN })
+  for (int profile : { vtkFisheyeSliceFilter::PROFILE_LINEAR,
+         vtkFisheyeSliceFilter::PROFILE_GAUSSIAN, vtkFisheyeSliceFilter::PROFILE_SARKAR_BROWN })
   {
     const std::string name = vtkFisheyeLensConstants::GetProfileName(profile);
     ExpectError(input, name + ": NaN magnification", "Magnification",

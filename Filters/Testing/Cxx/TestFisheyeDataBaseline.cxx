@@ -6,6 +6,7 @@
 #include "FisheyeTestUtilities.h"
 
 #include "FisheyePhantom.h"
+#include "FisheyePhantomImage.h"
 #include "vtkFisheyeSliceFilter.h"
 #include "vtkUnsignedShortArray.h"
 #include "vtkXMLImageDataReader.h"
@@ -24,21 +25,10 @@ int main(int argc, char* argv[])
     std::cerr << "usage: " << argv[0] << " BASELINE.vti OUTPUT.vti" << std::endl;
     return EXIT_FAILURE;
   }
-  FisheyePhantom::Parameters p;
-  p.Size[0] = 96;
-  p.Size[1] = 12;
-  p.Size[2] = 96;
-  const FisheyePhantom::Volume phantom = FisheyePhantom::Generate(p);
-  const FisheyePhantom::Pore& pore = phantom.Pores[0];
-
-  auto volume = vtkSmartPointer<vtkImageData>::New();
-  volume->SetDimensions(p.Size);
-  volume->SetSpacing(p.Spacing, p.Spacing, p.Spacing);
-  vtkNew<vtkUnsignedShortArray> voxels;
-  voxels->SetName("ImageFile");
-  voxels->SetNumberOfTuples(static_cast<vtkIdType>(phantom.Voxels.size()));
-  std::copy(phantom.Voxels.begin(), phantom.Voxels.end(), voxels->GetPointer(0));
-  volume->GetPointData()->SetScalars(voxels);
+  const PhantomCase phantomCase = MakePhantom(96, 12, 96);
+  const FisheyePhantom::Parameters& p = phantomCase.Parameters;
+  const FisheyePhantom::Pore& pore = phantomCase.Volume.Pores[0];
+  vtkImageData* volume = phantomCase.Image;
 
   vtkNew<vtkFisheyeSliceFilter> filter;
   filter->SetInputData(volume);

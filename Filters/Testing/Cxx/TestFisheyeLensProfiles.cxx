@@ -12,6 +12,7 @@
 #include "FisheyeTestUtilities.h"
 
 #include "FisheyePhantom.h"
+#include "FisheyePhantomImage.h"
 #include "vtkDoubleArray.h"
 #include "vtkFisheyeLensConstants.h"
 #include "vtkFisheyeRadialLensProfile.h"
@@ -89,8 +90,7 @@ void CheckRadialMaths(int profile, double m, double riFraction)
       const double u = cu + rr * std::cos(a), v = cv + rr * std::sin(a);
       double su, sv;
       p->Map(1, &u, &v, &su, &sv);
-      worst = std::max(worst,
-        std::hypot(su - (cu + (u - cu) / m), sv - (cv + (v - cv) / m)) / px);
+      worst = std::max(worst, std::hypot(su - (cu + (u - cu) / m), sv - (cv + (v - cv) / m)) / px);
     }
     Check(worst <= 1e-3, what + ": flat top within 1e-3 px (worst " + std::to_string(worst) + ")");
   }
@@ -187,8 +187,8 @@ void CheckInvalidSettings()
     std::string why;
     const bool ok = p->SetLens(frame, lens, why);
     Check(!ok && why.find(property) != std::string::npos,
-      Name(profile) + ": Ri " + std::to_string(ri) + " M " + std::to_string(m) + " rejected, naming " +
-        property + " (" + why + ")");
+      Name(profile) + ": Ri " + std::to_string(ri) + " M " + std::to_string(m) +
+        " rejected, naming " + property + " (" + why + ")");
     const double u = 31.0, v = 32.0;
     double su, sv;
     p->Map(1, &u, &v, &su, &sv);
@@ -210,8 +210,8 @@ void CheckInvalidSettings()
   }
   expectFailure(C::PROFILE_THESIS_TPS, 11.0, 2.0, "InnerRadius");
   // Sarkar-Brown does not use InnerRadius; the thesis spline not Magnification.
-  for (const auto& ok : { std::make_pair(C::PROFILE_SARKAR_BROWN, 30.0),
-         std::make_pair(C::PROFILE_THESIS_TPS, 8.0) })
+  for (const auto& ok :
+    { std::make_pair(C::PROFILE_SARKAR_BROWN, 30.0), std::make_pair(C::PROFILE_THESIS_TPS, 8.0) })
   {
     std::unique_ptr<vtkFisheyeLensProfile> p = vtkFisheyeLensProfile::New(ok.first);
     vtkFisheyeLensProfile::Lens lens;
@@ -255,8 +255,8 @@ vtkSmartPointer<vtkImageData> AwkwardImage(int type, int components, const int e
 {
   const double origin[3] = { 2.5, -4.0, 1.0 };
   const double spacing[3] = { 0.9, 1.1, 1.3 };
-  auto image = MakeImage(ext, origin, spacing, type, components,
-    [](int, int, int, int) { return 0.0; });
+  auto image =
+    MakeImage(ext, origin, spacing, type, components, [](int, int, int, int) { return 0.0; });
   vtkDataArray* a = image->GetPointData()->GetScalars();
   for (vtkIdType t = 0; t < a->GetNumberOfTuples(); ++t)
   {
@@ -320,9 +320,9 @@ int CountChangedOutside(vtkImageData* lensed, vtkImageData* off, int orientation
 
 void CheckExactOutside()
 {
-  const int types[] = { VTK_CHAR, VTK_SIGNED_CHAR, VTK_UNSIGNED_CHAR, VTK_SHORT,
-    VTK_UNSIGNED_SHORT, VTK_INT, VTK_UNSIGNED_INT, VTK_LONG_LONG, VTK_UNSIGNED_LONG_LONG,
-    VTK_FLOAT, VTK_DOUBLE, VTK_ID_TYPE };
+  const int types[] = { VTK_CHAR, VTK_SIGNED_CHAR, VTK_UNSIGNED_CHAR, VTK_SHORT, VTK_UNSIGNED_SHORT,
+    VTK_INT, VTK_UNSIGNED_INT, VTK_LONG_LONG, VTK_UNSIGNED_LONG_LONG, VTK_FLOAT, VTK_DOUBLE,
+    VTK_ID_TYPE };
   const int ext[6] = { 0, 40, 0, 33, 0, 6 };
   for (int type : types)
   {
@@ -359,8 +359,8 @@ void CheckExactOutside()
               double c[3] = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
               c[uAxis] = b[2 * uAxis] + 0.3 * (b[2 * uAxis + 1] - b[2 * uAxis]);
               c[vAxis] = b[2 * vAxis] + 0.6 * (b[2 * vAxis + 1] - b[2 * vAxis]);
-              const double radius = 0.35 *
-                std::min(b[2 * uAxis + 1] - b[2 * uAxis], b[2 * vAxis + 1] - b[2 * vAxis]);
+              const double radius =
+                0.35 * std::min(b[2 * uAxis + 1] - b[2 * uAxis], b[2 * vAxis + 1] - b[2 * vAxis]);
               f->SetCenter(c);
               f->SetRadius(radius);
               f->SetInnerRadius(0.5 * radius);
@@ -368,8 +368,8 @@ void CheckExactOutside()
               f->Update();
               std::ostringstream what;
               what << vtkImageScalarTypeNameMacro(type) << " x" << components << " "
-                   << vtkFisheyeSliceFrame::GetOrientationName(orientation) << " "
-                   << Name(profile) << " interpolation " << interpolation << " mode " << mode;
+                   << vtkFisheyeSliceFrame::GetOrientationName(orientation) << " " << Name(profile)
+                   << " interpolation " << interpolation << " mode " << mode;
               int moved = 0;
               const int changed = CountChangedOutside(
                 f->GetOutput(), off->GetOutput(), orientation, c[uAxis], c[vAxis], radius, &moved);
@@ -404,20 +404,10 @@ void CheckExactOutside()
 // The CT-like phantom, XZ slice, lens on its showcase pore: outside R bit for bit unlensed.
 void CheckPhantom()
 {
-  FisheyePhantom::Parameters p;
-  p.Size[0] = 96;
-  p.Size[1] = 12;
-  p.Size[2] = 96;
-  const FisheyePhantom::Volume phantom = FisheyePhantom::Generate(p);
-  const FisheyePhantom::Pore& pore = phantom.Pores[0];
-  auto volume = vtkSmartPointer<vtkImageData>::New();
-  volume->SetDimensions(p.Size);
-  volume->SetSpacing(p.Spacing, p.Spacing, p.Spacing);
-  vtkNew<vtkUnsignedShortArray> voxels;
-  voxels->SetName("ImageFile");
-  voxels->SetNumberOfTuples(static_cast<vtkIdType>(phantom.Voxels.size()));
-  std::copy(phantom.Voxels.begin(), phantom.Voxels.end(), voxels->GetPointer(0));
-  volume->GetPointData()->SetScalars(voxels);
+  const PhantomCase phantomCase = MakePhantom(160, 16, 120);
+  const FisheyePhantom::Parameters& p = phantomCase.Parameters;
+  const FisheyePhantom::Pore& pore = phantomCase.Volume.Pores[0];
+  vtkImageData* volume = phantomCase.Image;
   const double c[3] = { pore.Center[0] * p.Spacing, pore.Center[1] * p.Spacing,
     pore.Center[2] * p.Spacing };
   for (int profile : RadialProfiles)
@@ -488,7 +478,7 @@ void CheckSourcePoints()
         what << vtkFisheyeSliceFrame::GetOrientationName(orientation) << " " << Name(profile)
              << " mode " << mode;
         if (!Check(values && source && mag && source->GetNumberOfComponents() == 3 &&
-              source->GetNumberOfTuples() == out->GetNumberOfPoints(),
+                source->GetNumberOfTuples() == out->GetNumberOfPoints(),
               what.str() + ": FisheyeSourcePoint and FisheyeMagnification present"))
         {
           continue;
@@ -590,12 +580,13 @@ void CheckThesisMagnification()
       const double xv = (pu[2] - pu[3]) / 2, yv = (pv[2] - pv[3]) / 2;
       const double exact = 1.0 / std::abs(xu * yv - xv * yu);
       const int ijk[3] = { i, j, 0 };
-      const double got = mag->GetComponent(f->GetOutput()->ComputePointId(const_cast<int*>(ijk)), 0);
+      const double got =
+        mag->GetComponent(f->GetOutput()->ComputePointId(const_cast<int*>(ijk)), 0);
       worst = std::max(worst, std::abs(got - exact) / exact);
     }
   }
-  Check(worst < 0.01, "thesis FisheyeMagnification within 1 % of the spline's (worst " +
-      std::to_string(worst) + ")");
+  Check(worst < 0.01,
+    "thesis FisheyeMagnification within 1 % of the spline's (worst " + std::to_string(worst) + ")");
 }
 }
 
