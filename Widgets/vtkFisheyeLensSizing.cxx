@@ -21,20 +21,35 @@ double ClampRadiusPixels(double r)
     vtkFisheyeLensSizing::MaximumRadiusPixels);
 }
 
-void InnerRadiusRangePixels(double r, double& low, double& high)
+bool IsRadial(int profile)
+{
+  return vtkFisheyeLensConstants::IsRadialProfile(profile);
+}
+
+void InnerRadiusRangePixels(int profile, double r, double& low, double& high)
 {
   r = ClampRadiusPixels(r);
+  if (IsRadial(profile))
+  {
+    // A flat top strictly inside the lens; R >= 2 px keeps the range non-empty.
+    low = vtkFisheyeLensSizing::MinimumInnerRadiusPixels;
+    high = std::max(low, r - vtkFisheyeLensSizing::MinimumRadialRimPixels);
+    return;
+  }
   low = std::max(vtkFisheyeLensSizing::MinimumInnerRadiusPixels,
     r - vtkFisheyeLensSizing::MaximumStrengthPixels);
   high = r;
 }
 
-double ClampInnerRadiusPixels(double r, double ri)
+double ClampInnerRadiusPixels(int profile, double r, double ri)
 {
   double low, high;
-  InnerRadiusRangePixels(r, low, high);
+  InnerRadiusRangePixels(profile, r, low, high);
   return std::min(std::max(ri, low), high);
 }
+
+// A magnification within this relative distance of an end of its range is that end.
+constexpr double MagnificationSnap = 1e-9;
 
 bool Is(const char* keySym, const char* name)
 {
@@ -43,10 +58,28 @@ bool Is(const char* keySym, const char* name)
 }
 
 //------------------------------------------------------------------------------
-vtkFisheyeLensSizing::vtkFisheyeLensSizing(double pixelSize, double radius, double innerRadius)
+vtkFisheyeLensSizing::vtkFisheyeLensSizing(
+  double pixelSize, double radius, double innerRadius, int profile)
 {
   this->SetPixelSize(pixelSize);
+  this->Profile = IsRadial(profile) ? profile : vtkFisheyeLensConstants::PROFILE_THESIS_TPS;
   this->SetRadii(radius, innerRadius);
+}
+
+//------------------------------------------------------------------------------
+void vtkFisheyeLensSizing::SetProfile(int profile)
+{
+  this->Profile = IsRadial(profile) ? profile : vtkFisheyeLensConstants::PROFILE_THESIS_TPS;
+  this->SetRadii(this->Radius, this->InnerRadius);
+}
+
+//------------------------------------------------------------------------------
+void vtkFisheyeLensSizing::SetMagnification(double magnification)
+{
+  if (!std::isnan(magnification))
+  {
+    this->Magnification = ClampMagnification(magnification);
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -63,7 +96,7 @@ void vtkFisheyeLensSizing::SetRadii(double radius, double innerRadius)
 {
   const double px = this->PixelSize;
   const double r = ClampRadiusPixels(Snap(radius / px));
-  const double ri = ClampInnerRadiusPixels(r, Snap(innerRadius / px));
+  const double ri = ClampInnerRadiusPixels(this->Profile, r, Snap(innerRadius / px));
   this->Radius = r * px;
   this->InnerRadius = ri * px;
 }
@@ -74,31 +107,49 @@ bool vtkFisheyeLensSizing::Apply(Action action)
   const double px = this->PixelSize;
   const double r = Snap(this->Radius / px);
   const double ri = Snap(this->InnerRadius / px);
+  const int profile = this->Profile;
+  const bool radial = IsRadial(profile);
   double newR = r;
   double newRi = ri;
+  double newM = this->Magnification;
   switch (action)
   {
     case IncreaseRadius:
     case DecreaseRadius:
       newR = ClampRadiusPixels(action == IncreaseRadius ? NextRadiusUp(r) : NextRadiusDown(r));
-      newRi = ClampInnerRadiusPixels(newR, Snap(ri + (newR - r)));
+      newRi = ClampInnerRadiusPixels(profile, newR, Snap(ri + (newR - r)));
       break;
     case IncreaseMagnification:
-      newRi = ClampInnerRadiusPixels(r, NextInnerRadiusDown(ri));
+      if (radial)
+      {
+        newM = NextMagnificationUp(newM);
+      }
+      else
+      {
+        newRi = ClampInnerRadiusPixels(profile, r, NextInnerRadiusDown(ri));
+      }
       break;
     case DecreaseMagnification:
-      newRi = ClampInnerRadiusPixels(r, NextInnerRadiusUp(ri));
+      if (radial)
+      {
+        newM = NextMagnificationDown(newM);
+      }
+      else
+      {
+        newRi = ClampInnerRadiusPixels(profile, r, NextInnerRadiusUp(ri));
+      }
       break;
     case NoAction:
     default:
       return false;
   }
-  if (newR == r && newRi == ri)
+  if (newR == r && newRi == ri && newM == this->Magnification)
   {
     return false;
   }
   this->Radius = newR * px;
   this->InnerRadius = newRi * px;
+  this->Magnification = newM;
   return true;
 }
 
@@ -133,16 +184,61 @@ double vtkFisheyeLensSizing::ClampRadius(double pixelSize, double radius)
 //------------------------------------------------------------------------------
 double vtkFisheyeLensSizing::ClampInnerRadius(double pixelSize, double radius, double innerRadius)
 {
-  return ClampInnerRadiusPixels(Snap(radius / pixelSize), Snap(innerRadius / pixelSize)) *
-    pixelSize;
+  return ClampInnerRadius(
+    vtkFisheyeLensConstants::PROFILE_THESIS_TPS, pixelSize, radius, innerRadius);
 }
 
 //------------------------------------------------------------------------------
 void vtkFisheyeLensSizing::GetInnerRadiusRange(double pixelSize, double radius, double range[2])
 {
-  InnerRadiusRangePixels(Snap(radius / pixelSize), range[0], range[1]);
+  GetInnerRadiusRange(vtkFisheyeLensConstants::PROFILE_THESIS_TPS, pixelSize, radius, range);
+}
+
+//------------------------------------------------------------------------------
+double vtkFisheyeLensSizing::ClampInnerRadius(
+  int profile, double pixelSize, double radius, double innerRadius)
+{
+  return ClampInnerRadiusPixels(profile, Snap(radius / pixelSize), Snap(innerRadius / pixelSize)) *
+    pixelSize;
+}
+
+//------------------------------------------------------------------------------
+void vtkFisheyeLensSizing::GetInnerRadiusRange(
+  int profile, double pixelSize, double radius, double range[2])
+{
+  InnerRadiusRangePixels(profile, Snap(radius / pixelSize), range[0], range[1]);
   range[0] *= pixelSize;
   range[1] *= pixelSize;
+}
+
+//------------------------------------------------------------------------------
+double vtkFisheyeLensSizing::ClampMagnification(double magnification)
+{
+  if (std::isnan(magnification))
+  {
+    return DefaultMagnification;
+  }
+  if (magnification >= MaximumMagnification * (1.0 - MagnificationSnap))
+  {
+    return MaximumMagnification;
+  }
+  if (magnification <= MinimumMagnification * (1.0 + MagnificationSnap))
+  {
+    return MinimumMagnification;
+  }
+  return magnification;
+}
+
+//------------------------------------------------------------------------------
+double vtkFisheyeLensSizing::NextMagnificationUp(double magnification)
+{
+  return ClampMagnification(ClampMagnification(magnification) * MagnificationStep);
+}
+
+//------------------------------------------------------------------------------
+double vtkFisheyeLensSizing::NextMagnificationDown(double magnification)
+{
+  return ClampMagnification(ClampMagnification(magnification) / MagnificationStep);
 }
 
 //------------------------------------------------------------------------------

@@ -1,14 +1,17 @@
 /**
  * @class   vtkFisheyeLensSizing
- * @brief   The thesis' keyboard rules for the lens radius R and inner radius Ri (Algorithm 4.3).
+ * @brief   The lens' keyboard rules for the radius R, the inner radius Ri and the magnification
+ *          M: the thesis' (Algorithm 4.3) for Thesis TPS, and those of the radial profiles.
  *
  * vtkFisheyeLensSizing holds a lens radius R and inner radius Ri in world units together with
- * the slice's pixel size px (the smaller in-plane spacing, vtkFisheyeSliceFrame::GetPixelSize)
- * and applies the thesis' keys to them. All rules are stated in pixels (r = R / px,
- * ri = Ri / px); a value within 1e-6 px of a whole pixel counts as that whole pixel, so sums of
- * world-unit steps do not drift across a boundary.
+ * the slice's pixel size px (the smaller in-plane spacing, vtkFisheyeSliceFrame::GetPixelSize),
+ * the lens profile (vtkFisheyeLensConstants::Profile, default Thesis TPS) and the radial
+ * profiles' centre magnification M, and applies the keys to them. All radius rules are stated in
+ * pixels (r = R / px, ri = Ri / px); a value within 1e-6 px of a whole pixel counts as that whole
+ * pixel, so sums of world-unit steps do not drift across a boundary.
  *
- * Ranges (the "clamps"), applied after every key and by Clamp():
+ * Thesis TPS (the default profile) ranges (the "clamps"), applied after every key and by the
+ * setters:
  * - r in [2, 220] px;
  * - ri in [max(1, r - 22), r] px. For r > 10 px this is the thesis' [r - 22, r] whenever
  *   r - 22 >= 1; for r <= 10 px (and, so that Ri stays positive, up to r = 23 px) the lower end is
@@ -26,6 +29,17 @@
  * - Ctrl '-' (larger Ri): ri < 10 -> min(ri + 1, 10); ri >= 10 -> ri + 2. Then clamp ri.
  *   The step size follows Ri itself (the radius being changed), like the R keys follow R.
  *
+ * The radial profiles (Linear, Gaussian, Sarkar-Brown) keep the R keys and their clamps, and
+ * change the magnification instead of Ri with Ctrl:
+ * - ri in [1, r - 1] px: the flat top of Linear and Gaussian must lie strictly inside the lens
+ *   (0 < Ri < R); Sarkar-Brown does not use Ri but keeps it in the same range, so that a switch
+ *   to Linear or Gaussian finds a valid flat top. '+' / '-' move Ri with R as for the thesis,
+ *   then clamp it to this range.
+ * - Ctrl '+' (stronger): M * 1.25; Ctrl '-' (weaker): M / 1.25; M in [1, 16]
+ *   (vtkFisheyeLensConstants::MinimumMagnification, MaximumMagnification), a step past an end
+ *   stops at it. From the default 2: Ctrl '+' gives 2.5, 3.125, ..., 14.90, 16; Ctrl '-' gives
+ *   1.6, 1.28, 1.024, 1. The thesis ignores M and its keys leave M unchanged.
+ *
  * A key at a clamp leaves the values unchanged (Apply() returns false). Toggling the lens does
  * not involve this class; the values simply stay where they are.
  *
@@ -36,6 +50,7 @@
 #define vtkFisheyeLensSizing_h
 
 #include "FisheyeLensWidgetsModule.h" // for export macro
+#include "vtkFisheyeLensConstants.h"  // for the profiles and the defaults
 
 class FISHEYELENSWIDGETS_EXPORT vtkFisheyeLensSizing
 {
@@ -44,8 +59,9 @@ public:
   /**
    * The thesis' numbers, in pixels.
    */
-  static constexpr double DefaultRadiusPixels = 80.0;
-  static constexpr double DefaultInnerRadiusPixels = 70.0;
+  static constexpr double DefaultRadiusPixels = vtkFisheyeLensConstants::DefaultRadiusPixels;
+  static constexpr double DefaultInnerRadiusPixels =
+    vtkFisheyeLensConstants::DefaultInnerRadiusPixels;
   static constexpr double MinimumRadiusPixels = 2.0;
   static constexpr double MaximumRadiusPixels = 220.0;
   static constexpr double MinimumInnerRadiusPixels = 1.0;
@@ -56,24 +72,55 @@ public:
   static constexpr double FineStepBoundaryPixels = 10.0;
   ///@}
 
+  ///@{
+  /**
+   * The radial profiles' numbers: the smallest rim R - Ri of a flat top in pixels, the
+   * magnification range and the factor of one Ctrl '+' / Ctrl '-'.
+   */
+  static constexpr double MinimumRadialRimPixels = 1.0;
+  static constexpr double MinimumMagnification = vtkFisheyeLensConstants::MinimumMagnification;
+  static constexpr double MaximumMagnification = vtkFisheyeLensConstants::MaximumMagnification;
+  static constexpr double DefaultMagnification = vtkFisheyeLensConstants::DefaultMagnification;
+  static constexpr double MagnificationStep = 1.25;
+  ///@}
+
   enum Action
   {
     NoAction = 0,
     IncreaseRadius,        // '+'
     DecreaseRadius,        // '-'
-    IncreaseMagnification, // Ctrl '+': smaller Ri
-    DecreaseMagnification  // Ctrl '-': larger Ri
+    IncreaseMagnification, // Ctrl '+': smaller Ri (thesis), M * 1.25 (radial profiles)
+    DecreaseMagnification  // Ctrl '-': larger Ri (thesis), M / 1.25 (radial profiles)
   };
 
   /**
-   * Pixel size 1, R = 80 px, Ri = 70 px.
+   * Pixel size 1, R = 80 px, Ri = 70 px, Thesis TPS, M = 2.
    */
   vtkFisheyeLensSizing() = default;
 
   /**
-   * Pixel size (> 0, else 1) and radii in world units; the radii are clamped.
+   * Pixel size (> 0, else 1) and radii in world units; the radii are clamped (for
+   * profile, default Thesis TPS).
    */
-  vtkFisheyeLensSizing(double pixelSize, double radius, double innerRadius);
+  vtkFisheyeLensSizing(double pixelSize, double radius, double innerRadius,
+    int profile = vtkFisheyeLensConstants::PROFILE_THESIS_TPS);
+
+  ///@{
+  /**
+   * The lens profile whose rules apply (vtkFisheyeLensConstants::Profile; unknown values count
+   * as Thesis TPS). Setting it clamps Ri to that profile's range.
+   */
+  void SetProfile(int profile);
+  int GetProfile() const { return this->Profile; }
+  ///@}
+
+  ///@{
+  /**
+   * The radial profiles' centre magnification, clamped to [1, 16] (NaN is ignored).
+   */
+  void SetMagnification(double magnification);
+  double GetMagnification() const { return this->Magnification; }
+  ///@}
 
   ///@{
   /**
@@ -84,7 +131,7 @@ public:
   ///@}
 
   /**
-   * Set R and Ri in world units, clamped to the ranges above.
+   * Set R and Ri in world units, clamped to the ranges of the profile.
    */
   void SetRadii(double radius, double innerRadius);
 
@@ -92,7 +139,7 @@ public:
   double GetInnerRadius() const { return this->InnerRadius; }
 
   /**
-   * Apply one key's action; true when R or Ri changed.
+   * Apply one key's action; true when R, Ri or M changed.
    */
   bool Apply(Action action);
 
@@ -115,6 +162,25 @@ public:
 
   ///@{
   /**
+   * The Ri clamp and range of a profile: the thesis' above for Thesis TPS, [1, R - 1] px for
+   * the radial profiles (R clamped to [2, 220] px first).
+   */
+  static double ClampInnerRadius(int profile, double pixelSize, double radius, double innerRadius);
+  static void GetInnerRadiusRange(int profile, double pixelSize, double radius, double range[2]);
+  ///@}
+
+  ///@{
+  /**
+   * The magnification clamp [1, 16] and the Ctrl '+' / Ctrl '-' steps (x 1.25, / 1.25, stopping
+   * at the ends).
+   */
+  static double ClampMagnification(double magnification);
+  static double NextMagnificationUp(double magnification);
+  static double NextMagnificationDown(double magnification);
+  ///@}
+
+  ///@{
+  /**
    * The steps in pixels for a value in pixels (see the class description).
    */
   static double NextRadiusUp(double radiusPixels);
@@ -130,6 +196,8 @@ private:
   double PixelSize = 1.0;
   double Radius = DefaultRadiusPixels;
   double InnerRadius = DefaultInnerRadiusPixels;
+  int Profile = vtkFisheyeLensConstants::PROFILE_THESIS_TPS;
+  double Magnification = DefaultMagnification;
 };
 
 #endif

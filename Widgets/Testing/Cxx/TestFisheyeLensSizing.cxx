@@ -1,12 +1,15 @@
 /**
  * @file    TestFisheyeLensSizing.cxx
  * @brief   Every key and every clamp of vtkFisheyeLensSizing (thesis Algorithm 4.3), in pixels
- *          and in world units, including the 1 px steps below 10 px and the 10 px boundary.
+ *          and in world units, including the 1 px steps below 10 px and the 10 px boundary; the
+ *          radial profiles' rules (Ctrl +/- scale the magnification by 1.25 within [1, 16],
+ *          Ri in [1, R - 1] px).
  */
 
 #include "FisheyeTestUtilities.h"
 #include "vtkFisheyeLensSizing.h"
 
+#include <cmath>
 #include <cstdlib>
 #include <sstream>
 #include <string>
@@ -309,6 +312,178 @@ void TestWorldUnits()
   CheckNear(sizing.GetRadius(), 0.5, Tol, "world: R clamped to 2 px = 0.5");
   CheckNear(sizing.GetInnerRadius(), 0.25, Tol, "world: Ri clamped to 1 px = 0.25");
 }
+
+const int RadialProfiles[] = { vtkFisheyeLensConstants::PROFILE_LINEAR,
+  vtkFisheyeLensConstants::PROFILE_GAUSSIAN, vtkFisheyeLensConstants::PROFILE_SARKAR_BROWN };
+
+void TestMagnificationKeys(int profile, double px)
+{
+  const std::string name = std::string(vtkFisheyeLensConstants::GetProfileName(profile)) + " (px " +
+    std::to_string(px) + ")";
+  S sizing(px, 80 * px, 70 * px, profile);
+  Check(sizing.GetProfile() == profile, name + ": profile kept");
+  CheckNear(sizing.GetMagnification(), 2.0, 0.0, name + ": default M = 2");
+  // Ctrl '+': x 1.25 up to 16, the last step stops at 16; R and Ri never change.
+  std::vector<double> up;
+  for (double m = 2.5; m < 16.0; m *= 1.25)
+  {
+    up.push_back(m);
+  }
+  up.push_back(16.0);
+  Check(up.size() == 10, name + ": 10 steps from 2 to 16");
+  for (size_t k = 0; k < up.size(); ++k)
+  {
+    Check(sizing.Apply(S::IncreaseMagnification), name + ": Ctrl '+' changes M");
+    CheckNear(sizing.GetMagnification(), up[k], 1e-12 * up[k],
+      name + ": M after Ctrl '+' " + std::to_string(k + 1));
+    CheckNear(sizing.GetRadius() / px, 80, Tol, name + ": Ctrl '+' keeps R");
+    CheckNear(sizing.GetInnerRadius() / px, 70, Tol, name + ": Ctrl '+' keeps Ri");
+  }
+  Check(!sizing.Apply(S::IncreaseMagnification), name + ": Ctrl '+' at 16 changes nothing");
+  CheckNear(sizing.GetMagnification(), 16.0, 0.0, name + ": M stays 16");
+  // Ctrl '-' all the way down: / 1.25 down to 1.
+  int presses = 0;
+  double previous = sizing.GetMagnification();
+  while (sizing.Apply(S::DecreaseMagnification) && presses < 100)
+  {
+    ++presses;
+    const double m = sizing.GetMagnification();
+    const double expect = previous / 1.25 <= 1.0 ? 1.0 : previous / 1.25;
+    CheckNear(m, expect, 1e-12 * expect, name + ": Ctrl '-' divides by 1.25");
+    previous = m;
+  }
+  Check(presses == 13, name + ": 13 Ctrl '-' from 16 to 1, got " + std::to_string(presses));
+  CheckNear(sizing.GetMagnification(), 1.0, 0.0, name + ": M stops at 1");
+  Check(!sizing.Apply(S::DecreaseMagnification), name + ": Ctrl '-' at 1 changes nothing");
+  // From the default down: 1.6, 1.28, 1.024, 1.
+  sizing.SetMagnification(2.0);
+  for (double expect : { 1.6, 1.28, 1.024, 1.0 })
+  {
+    Check(sizing.Apply(S::DecreaseMagnification), name + ": Ctrl '-' from 2 changes M");
+    CheckNear(sizing.GetMagnification(), expect, 1e-12, name + ": Ctrl '-' ladder from 2");
+  }
+  // Up and down again: back to 2 (no drift).
+  sizing.SetMagnification(2.0);
+  for (int k = 0; k < 5; ++k)
+  {
+    sizing.Apply(S::IncreaseMagnification);
+  }
+  for (int k = 0; k < 5; ++k)
+  {
+    sizing.Apply(S::DecreaseMagnification);
+  }
+  CheckNear(sizing.GetMagnification(), 2.0, 1e-12, name + ": 5 up, 5 down: M = 2 again");
+  // A step past an end stops at it.
+  sizing.SetMagnification(15.0);
+  Check(sizing.Apply(S::IncreaseMagnification), name + ": Ctrl '+' at 15");
+  CheckNear(sizing.GetMagnification(), 16.0, 0.0, name + ": 15 -> 16 (not 18.75)");
+  sizing.SetMagnification(1.1);
+  Check(sizing.Apply(S::DecreaseMagnification), name + ": Ctrl '-' at 1.1");
+  CheckNear(sizing.GetMagnification(), 1.0, 0.0, name + ": 1.1 -> 1 (not 0.88)");
+}
+
+void TestRadialRadii(int profile, double px)
+{
+  const std::string name = std::string(vtkFisheyeLensConstants::GetProfileName(profile)) + " (px " +
+    std::to_string(px) + ")";
+  // Ri in [1, R - 1] px: Ri = R (valid for the thesis) is one pixel in, far below R - 22 is fine.
+  struct Case
+  {
+    double r, ri, expectR, expectRi;
+    const char* what;
+  };
+  const Case cases[] = {
+    { 80, 70, 80, 70, "in range" },
+    { 80, 80, 80, 79, "Ri = R -> R - 1" },
+    { 80, 90, 80, 79, "Ri above R -> R - 1" },
+    { 100, 10, 100, 10, "Ri far below R - 22 kept" },
+    { 80, 0.2, 80, 1, "Ri below 1 px -> 1" },
+    { 2, 2, 2, 1, "R 2 px: Ri 1" },
+    { 0, 0, 2, 1, "R and Ri zero" },
+    { 300, 300, 220, 219, "R above 220 px" },
+    { 9.5, 9.5, 9.5, 8.5, "fractional R" },
+  };
+  for (const Case& c : cases)
+  {
+    S sizing(px, c.r * px, c.ri * px, profile);
+    const std::string n = name + ": " + c.what;
+    CheckNear(sizing.GetRadius() / px, c.expectR, Tol, n + ": clamped R");
+    CheckNear(sizing.GetInnerRadius() / px, c.expectRi, Tol, n + ": clamped Ri");
+    CheckNear(S::ClampInnerRadius(profile, px, c.expectR * px, c.ri * px) / px, c.expectRi, Tol,
+      n + ": ClampInnerRadius");
+  }
+  double range[2];
+  S::GetInnerRadiusRange(profile, px, 80 * px, range);
+  CheckNear(range[0] / px, 1, Tol, name + ": Ri range at 80 px: low");
+  CheckNear(range[1] / px, 79, Tol, name + ": Ri range at 80 px: high");
+  S::GetInnerRadiusRange(profile, px, 2 * px, range);
+  CheckNear(range[0] / px, 1, Tol, name + ": Ri range at 2 px: low");
+  CheckNear(range[1] / px, 1, Tol, name + ": Ri range at 2 px: high");
+
+  // '+' / '-' keep the thesis' R steps; Ri moves with R, clamped to [1, R - 1].
+  auto expect = [&](double r, double ri, S::Action action, double er, double eri, const char* w)
+  {
+    S sizing(px, r * px, ri * px, profile);
+    sizing.SetMagnification(3.0);
+    const std::string n = name + ": " + w;
+    Check(sizing.Apply(action), n + ": changes");
+    CheckNear(sizing.GetRadius() / px, er, Tol, n + ": R px");
+    CheckNear(sizing.GetInnerRadius() / px, eri, Tol, n + ": Ri px");
+    CheckNear(sizing.GetMagnification(), 3.0, 0.0, n + ": M kept");
+  };
+  expect(80, 70, S::IncreaseRadius, 90, 80, "'+' from the defaults");
+  expect(80, 70, S::DecreaseRadius, 70, 60, "'-' from the defaults");
+  expect(80, 79, S::IncreaseRadius, 90, 89, "'+' with Ri = R - 1");
+  expect(100, 10, S::IncreaseRadius, 110, 20, "'+' with a small flat top (thesis: R - 22)");
+  expect(10, 9, S::DecreaseRadius, 9, 8, "'-' at 10 px is a 1 px step");
+  expect(3, 2, S::DecreaseRadius, 2, 1, "'-' to 2 px: Ri 1");
+  expect(20, 5, S::DecreaseRadius, 10, 1, "'-' at 20 px, Ri 5: Ri -5 -> 1 px");
+  S top(px, 220 * px, 219 * px, profile);
+  Check(!top.Apply(S::IncreaseRadius), name + ": '+' at 220 px changes nothing");
+  S bottom(px, 2 * px, 1 * px, profile);
+  Check(!bottom.Apply(S::DecreaseRadius), name + ": '-' at 2 px changes nothing");
+}
+
+void TestProfileSwitch()
+{
+  // The thesis allows Ri = R; a radial profile takes it one pixel in; back to the thesis the
+  // value stays (it is within the thesis' range).
+  S sizing(1.0, 80.0, 80.0);
+  Check(sizing.GetProfile() == vtkFisheyeLensConstants::PROFILE_THESIS_TPS, "default: thesis");
+  sizing.SetProfile(vtkFisheyeLensConstants::PROFILE_GAUSSIAN);
+  CheckNear(sizing.GetInnerRadius(), 79.0, Tol, "thesis Ri = R -> Gaussian R - 1");
+  sizing.SetProfile(vtkFisheyeLensConstants::PROFILE_THESIS_TPS);
+  CheckNear(sizing.GetInnerRadius(), 79.0, Tol, "back to the thesis: Ri kept");
+  // A radial Ri far below R - 22 is clamped by the thesis.
+  S small(1.0, 100.0, 10.0, vtkFisheyeLensConstants::PROFILE_LINEAR);
+  small.SetProfile(vtkFisheyeLensConstants::PROFILE_THESIS_TPS);
+  CheckNear(small.GetInnerRadius(), 78.0, Tol, "Linear Ri 10 -> thesis R - 22 = 78");
+  // Unknown profiles count as the thesis.
+  S unknown(1.0, 80.0, 80.0, 17);
+  Check(unknown.GetProfile() == vtkFisheyeLensConstants::PROFILE_THESIS_TPS, "unknown: thesis");
+  // The thesis' Ctrl keys change Ri, never M.
+  S thesis(1.0, 80.0, 70.0);
+  thesis.SetMagnification(3.0);
+  thesis.Apply(S::IncreaseMagnification);
+  CheckNear(thesis.GetInnerRadius(), 68.0, Tol, "thesis Ctrl '+': Ri - 2 px");
+  CheckNear(thesis.GetMagnification(), 3.0, 0.0, "thesis Ctrl '+': M kept");
+  thesis.Apply(S::DecreaseMagnification);
+  CheckNear(thesis.GetMagnification(), 3.0, 0.0, "thesis Ctrl '-': M kept");
+  // Magnification clamps.
+  CheckNear(S::ClampMagnification(0.5), 1.0, 0.0, "M 0.5 -> 1");
+  CheckNear(S::ClampMagnification(20.0), 16.0, 0.0, "M 20 -> 16");
+  CheckNear(S::ClampMagnification(std::nan("")), 2.0, 0.0, "M NaN -> the default 2");
+  CheckNear(S::ClampMagnification(16.0 * (1 - 1e-12)), 16.0, 0.0, "M within 1e-9 of 16 -> 16");
+  S m;
+  m.SetMagnification(std::nan(""));
+  CheckNear(m.GetMagnification(), 2.0, 0.0, "SetMagnification(NaN) ignored");
+  m.SetMagnification(100.0);
+  CheckNear(m.GetMagnification(), 16.0, 0.0, "SetMagnification clamps");
+  CheckNear(S::DefaultRadiusPixels, vtkFisheyeLensConstants::DefaultRadiusPixels, 0.0,
+    "default R from vtkFisheyeLensConstants");
+  CheckNear(S::DefaultMagnification, vtkFisheyeLensConstants::DefaultMagnification, 0.0,
+    "default M from vtkFisheyeLensConstants");
+}
 }
 
 int TestFisheyeLensSizing(int, char*[])
@@ -323,6 +498,15 @@ int TestFisheyeLensSizing(int, char*[])
   TestNoDrift();
   TestKeyMapping();
   TestWorldUnits();
+  for (int profile : RadialProfiles)
+  {
+    for (double px : { 1.0, 0.25, 10.5, 0.1 })
+    {
+      TestMagnificationKeys(profile, px);
+      TestRadialRadii(profile, px);
+    }
+  }
+  TestProfileSwitch();
   const int failures = FisheyeTest::Failures();
   std::cout << "TestFisheyeLensSizing: " << failures << " failure(s)" << std::endl;
   return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
