@@ -3,6 +3,7 @@
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
+#include "vtkFisheyeLensConstants.h"
 #include "vtkFisheyeLensSizing.h"
 #include "vtkFisheyeSliceFrame.h"
 #include "vtkMath.h"
@@ -19,6 +20,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace
 {
@@ -61,6 +63,8 @@ public:
   };
 
   Layer Layers[NumberOfLayers];
+
+  static bool IsInnerRing(int layer) { return layer == InnerHalo || layer == Inner; }
   vtkTimeStamp BuildTime;
   vtkMTimeType CameraMTime = 0;
   int WindowSize[2] = { 0, 0 };
@@ -148,9 +152,19 @@ vtkStandardNewMacro(vtkFisheyeLensRepresentation);
 
 //------------------------------------------------------------------------------
 vtkFisheyeLensRepresentation::vtkFisheyeLensRepresentation()
-  : Internals(new vtkInternals)
+  : Radius(vtkFisheyeLensConstants::DefaultRadiusPixels)
+  , InnerRadius(vtkFisheyeLensConstants::DefaultInnerRadiusPixels)
+  , Profile(vtkFisheyeLensConstants::PROFILE_THESIS_TPS)
+  , Magnification(vtkFisheyeLensConstants::DefaultMagnification)
+  , Internals(new vtkInternals)
 {
   this->InteractionState = Outside;
+}
+
+//------------------------------------------------------------------------------
+bool vtkFisheyeLensRepresentation::HasInnerRing() const
+{
+  return this->Profile != vtkFisheyeLensConstants::PROFILE_SARKAR_BROWN;
 }
 
 //------------------------------------------------------------------------------
@@ -381,6 +395,7 @@ void vtkFisheyeLensRepresentation::BuildRepresentation()
     thinWidth + 2.0, outlineWidth, thinWidth, thinWidth };
   for (int k = 0; k < vtkInternals::NumberOfLayers; ++k)
   {
+    L[k].Actor->SetVisibility(this->IsLayerShown(k));
     vtkProperty* property = L[k].Actor->GetProperty();
     property->SetColor(k < vtkInternals::Outline ? this->HaloColor : this->LensColor);
     property->SetLineWidth(static_cast<float>(widths[k]));
@@ -406,7 +421,9 @@ int vtkFisheyeLensRepresentation::ComputeInteractionState(int X, int Y, int vtkN
   const double tolerance = this->Tolerance / scale;
   const double d = this->InPlaneDistance(p);
   const double toOutline = std::abs(d - this->Radius);
-  const double toInner = std::abs(d - this->InnerRadius);
+  // Sarkar-Brown has no inner ring to grab.
+  const double toInner =
+    this->HasInnerRing() ? std::abs(d - this->InnerRadius) : std::numeric_limits<double>::max();
   if (toOutline <= tolerance && toOutline <= toInner)
   {
     this->InteractionState = OnOutline;
@@ -464,12 +481,12 @@ void vtkFisheyeLensRepresentation::WidgetInteraction(double eventPos[2])
       const double r = vtkFisheyeLensSizing::ClampRadius(px, this->StartRadius + radial);
       this->SetRadius(r);
       this->SetInnerRadius(vtkFisheyeLensSizing::ClampInnerRadius(
-        px, r, this->StartInnerRadius + (r - this->StartRadius)));
+        this->Profile, px, r, this->StartInnerRadius + (r - this->StartRadius)));
       break;
     }
     case OnInnerRing:
       this->SetInnerRadius(vtkFisheyeLensSizing::ClampInnerRadius(
-        px, this->StartRadius, this->StartInnerRadius + radial));
+        this->Profile, px, this->StartRadius, this->StartInnerRadius + radial));
       break;
     default:
       return;
@@ -501,6 +518,12 @@ double* vtkFisheyeLensRepresentation::GetBounds()
 }
 
 //------------------------------------------------------------------------------
+bool vtkFisheyeLensRepresentation::IsLayerShown(int layer) const
+{
+  return this->HasInnerRing() || !vtkInternals::IsInnerRing(layer);
+}
+
+//------------------------------------------------------------------------------
 void vtkFisheyeLensRepresentation::GetActors(vtkPropCollection* actors)
 {
   for (auto& layer : this->Internals->Layers)
@@ -527,9 +550,12 @@ int vtkFisheyeLensRepresentation::RenderOpaqueGeometry(vtkViewport* viewport)
   }
   this->BuildRepresentation();
   int count = 0;
-  for (auto& layer : this->Internals->Layers)
+  for (int k = 0; k < vtkInternals::NumberOfLayers; ++k)
   {
-    count += layer.Actor->RenderOpaqueGeometry(viewport);
+    if (this->IsLayerShown(k))
+    {
+      count += this->Internals->Layers[k].Actor->RenderOpaqueGeometry(viewport);
+    }
   }
   return count;
 }
@@ -542,9 +568,12 @@ int vtkFisheyeLensRepresentation::RenderTranslucentPolygonalGeometry(vtkViewport
     return 0;
   }
   int count = 0;
-  for (auto& layer : this->Internals->Layers)
+  for (int k = 0; k < vtkInternals::NumberOfLayers; ++k)
   {
-    count += layer.Actor->RenderTranslucentPolygonalGeometry(viewport);
+    if (this->IsLayerShown(k))
+    {
+      count += this->Internals->Layers[k].Actor->RenderTranslucentPolygonalGeometry(viewport);
+    }
   }
   return count;
 }
@@ -557,9 +586,12 @@ vtkTypeBool vtkFisheyeLensRepresentation::HasTranslucentPolygonalGeometry()
     return 0;
   }
   vtkTypeBool result = 0;
-  for (auto& layer : this->Internals->Layers)
+  for (int k = 0; k < vtkInternals::NumberOfLayers; ++k)
   {
-    result |= layer.Actor->HasTranslucentPolygonalGeometry();
+    if (this->IsLayerShown(k))
+    {
+      result |= this->Internals->Layers[k].Actor->HasTranslucentPolygonalGeometry();
+    }
   }
   return result;
 }
@@ -576,6 +608,8 @@ void vtkFisheyeLensRepresentation::PrintSelf(ostream& os, vtkIndent indent)
      << this->Center[2] << ")\n";
   os << indent << "Radius: " << this->Radius << "\n";
   os << indent << "InnerRadius: " << this->InnerRadius << "\n";
+  os << indent << "Profile: " << vtkFisheyeLensConstants::GetProfileName(this->Profile) << "\n";
+  os << indent << "Magnification: " << this->Magnification << "\n";
   os << indent << "LensVisibility: " << (this->LensVisibility ? "On" : "Off") << "\n";
   os << indent << "ImageBounds: (" << this->ImageBounds[0] << ", " << this->ImageBounds[1] << ", "
      << this->ImageBounds[2] << ", " << this->ImageBounds[3] << ", " << this->ImageBounds[4] << ", "

@@ -8,9 +8,16 @@
  * (SetImageSpacing) give the slice frame and so the thesis' pixel size px (the smaller in-plane
  * spacing), used for the clamps of the radii (vtkFisheyeLensSizing).
  *
+ * The lens profile (Profile: Thesis TPS, Linear, Gaussian, Sarkar-Brown, as the filter's) says
+ * what InnerRadius is and how it may change: the ring the thesis' spline shows the input ring
+ * InnerRadius on (Thesis TPS), the flat top (Linear, Gaussian), or nothing (Sarkar-Brown: the
+ * inner ring is neither drawn nor grabbed). Magnification, the radial profiles' centre
+ * magnification, is stored here for the widget's Ctrl + / Ctrl - keys.
+ *
  * Drawn (all lines, no lighting):
  * - the lens outline at Radius, LensColor (orange by default), LineWidth px wide;
- * - a thinner circle at InnerRadius (half the width, at least 1 px), same colour;
+ * - a thinner circle at InnerRadius (half the width, at least 1 px), same colour; not for
+ *   Sarkar-Brown;
  * - a small cross at the Center, CenterMarkSize px on each side on screen.
  * Every line has a dark halo (HaloColor, 2 px wider, drawn just behind it), so it stays visible
  * on light and dark colormaps alike. Circles are rebuilt from their size on screen (chord error
@@ -26,7 +33,9 @@
  * - OnOutline: R changes by the change of the cursor's distance from the Center, and Ri by the
  *   same amount (as with the '+' / '-' keys);
  * - OnInnerRing: Ri changes by the change of that distance, R stays.
- * R is then clamped to [2, 220] px and Ri to [max(1, R - 22), R] px (never above R).
+ * R is then clamped to [2, 220] px and Ri to the profile's range (vtkFisheyeLensSizing): the
+ * thesis' [max(1, R - 22), R] px, or [1, R - 1] px for the radial profiles (the flat top strictly
+ * inside the lens).
  *
  * The setters store their values as given (ParaView pushes the filter's values); only the
  * interactions apply the clamps. The Center always keeps SlicePosition as its coordinate along
@@ -98,12 +107,36 @@ public:
 
   ///@{
   /**
-   * Lens radius R and inner radius Ri in world units. Defaults 80 and 70.
+   * Lens radius R and inner radius Ri in world units. Defaults 80 and 70 (the thesis' pixels,
+   * vtkFisheyeLensConstants).
    */
   vtkSetMacro(Radius, double);
   vtkGetMacro(Radius, double);
   vtkSetMacro(InnerRadius, double);
   vtkGetMacro(InnerRadius, double);
+  ///@}
+
+  ///@{
+  /**
+   * The lens profile (vtkFisheyeLensConstants::Profile, clamped to its range): Thesis TPS
+   * (default), Linear, Gaussian, Sarkar-Brown. Sarkar-Brown hides the inner ring.
+   */
+  vtkSetClampMacro(Profile, int, 0, 3);
+  vtkGetMacro(Profile, int);
+  ///@}
+
+  /**
+   * Whether the profile shows (and lets one drag) the inner ring: all but Sarkar-Brown.
+   */
+  bool HasInnerRing() const;
+
+  ///@{
+  /**
+   * Centre magnification of the radial profiles (stored as given; the keys keep it within
+   * [1, 16]). Default 2. Thesis TPS does not use it.
+   */
+  vtkSetMacro(Magnification, double);
+  vtkGetMacro(Magnification, double);
   ///@}
 
   ///@{
@@ -213,8 +246,12 @@ protected:
   int SliceOrientation = SLICE_XY;
   double SlicePosition = 0.0;
   double Center[3] = { 0.0, 0.0, 0.0 };
-  double Radius = 80.0;
-  double InnerRadius = 70.0;
+  // Radius, InnerRadius, Profile and Magnification: set in the constructor from
+  // vtkFisheyeLensConstants.
+  double Radius = 0.0;
+  double InnerRadius = 0.0;
+  int Profile = 0;
+  double Magnification = 0.0;
   vtkTypeBool LensVisibility = 1;
   double ImageBounds[6] = { 0.0, 1.0, 0.0, 1.0, 0.0, 1.0 };
   double ImageSpacing[3] = { 1.0, 1.0, 1.0 };
@@ -239,6 +276,8 @@ private:
   double InPlaneDistance(const double world[3]) const;
   // Display pixels per world unit at the Center (0 without a renderer).
   double DisplayScale();
+  // Whether a drawing layer is shown for the profile (the inner ring's are not for Sarkar-Brown).
+  bool IsLayerShown(int layer) const;
 
   class vtkInternals;
   std::unique_ptr<vtkInternals> Internals;

@@ -3,6 +3,7 @@
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
 #include "vtkEvent.h"
+#include "vtkFisheyeLensConstants.h"
 #include "vtkFisheyeLensRepresentation.h"
 #include "vtkFisheyeLensSizing.h"
 #include "vtkObjectFactory.h"
@@ -308,16 +309,25 @@ void vtkFisheyeLensWidget::KeyPressAction(vtkAbstractWidget* w)
   }
   // The key is the lens'; a key at a clamp changes nothing and fires nothing.
   self->EventCallbackCommand->SetAbortFlag(1);
-  vtkFisheyeLensSizing sizing;
-  sizing.SetPixelSize(rep->GetPixelSize());
-  sizing.SetRadii(rep->GetRadius(), rep->GetInnerRadius());
+  vtkFisheyeLensSizing sizing(
+    rep->GetPixelSize(), rep->GetRadius(), rep->GetInnerRadius(), rep->GetProfile());
+  const bool radial = vtkFisheyeLensConstants::IsRadialProfile(rep->GetProfile());
+  if (radial)
+  {
+    sizing.SetMagnification(rep->GetMagnification());
+  }
   const double noise = 1e-9 * sizing.GetPixelSize();
   const bool clampedNow = std::abs(sizing.GetRadius() - rep->GetRadius()) > noise ||
-    std::abs(sizing.GetInnerRadius() - rep->GetInnerRadius()) > noise;
+    std::abs(sizing.GetInnerRadius() - rep->GetInnerRadius()) > noise ||
+    (radial && sizing.GetMagnification() != rep->GetMagnification());
   if (sizing.Apply(action) || clampedNow)
   {
     rep->SetRadius(sizing.GetRadius());
     rep->SetInnerRadius(sizing.GetInnerRadius());
+    if (radial)
+    {
+      rep->SetMagnification(sizing.GetMagnification());
+    }
     self->FireSingleChange();
   }
 }

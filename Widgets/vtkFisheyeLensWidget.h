@@ -12,12 +12,15 @@
  *   mode. A left press while following drops the lens there (follow mode ends, the lens stays
  *   on) and drags it while the button is held;
  * - '+' / '-' (main keyboard and keypad, "equal" with Shift as '+') and Ctrl '+' / Ctrl '-'
- *   apply vtkFisheyeLensSizing (thesis Algorithm 4.3) with the representation's pixel size,
- *   only while the lens is on.
- * The lens settings (Radius, InnerRadius) are kept when the lens is toggled. Mouse events
- * count only inside the widget's renderer: in a view of several panes (ParaView's Orthographic
- * Slice View) presses and followed moves in the other panes are left alone, and O there toggles
- * the lens where it is; the keys work wherever the cursor is.
+ *   apply vtkFisheyeLensSizing with the representation's pixel size and Profile, only while the
+ *   lens is on: for Thesis TPS the thesis' keys (Algorithm 4.3: + / - change Radius,
+ *   Ctrl + / Ctrl - InnerRadius); for the radial profiles + / - change Radius (InnerRadius, the
+ *   flat top, moving along within [1, R - 1] px) and Ctrl + / Ctrl - multiply / divide the
+ *   representation's Magnification by 1.25 within [1, 16].
+ * The lens settings (Radius, InnerRadius, Magnification) are kept when the lens is toggled. Mouse
+ * events count only inside the widget's renderer: in a view of several panes (ParaView's
+ * Orthographic Slice View) presses and followed moves in the other panes are left alone, and O
+ * there toggles the lens where it is; the keys work wherever the cursor is.
  *
  * Every change fires StartInteractionEvent, InteractionEvent(s) and EndInteractionEvent, as
  * vtkSphereWidget2 does, so ParaView's property links pick it up. One Start ... End pair is one

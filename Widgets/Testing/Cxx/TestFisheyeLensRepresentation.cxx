@@ -2,12 +2,15 @@
  * @file    TestFisheyeLensRepresentation.cxx
  * @brief   vtkFisheyeLensRepresentation in a real render window: interaction states at display
  *          positions, drawing (layers, colours, widths, offset towards the camera, circle
- *          resolution from the on-screen size), bounds, the slice-plane rules of Center.
+ *          resolution from the on-screen size), bounds, the slice-plane rules of Center; per
+ *          profile the inner ring (hidden and not grabbed for Sarkar-Brown) and the range of
+ *          its drag (thesis [R - 22, R] px, radial [1, R - 1] px).
  */
 
 #include "FisheyeWidgetTestScene.h"
 
 #include "vtkActor.h"
+#include "vtkFisheyeLensConstants.h"
 #include "vtkMapper.h"
 #include "vtkMath.h"
 #include "vtkPolyData.h"
@@ -287,6 +290,135 @@ void TestCenterRules()
     Check(os.str().find(member) != std::string::npos, std::string("PrintSelf prints ") + member);
   }
 }
+
+// Whether a row of display pixels [x0, x1] at y has an orange lens pixel (grey background).
+bool HasOrange(Scene& scene, int x0, int x1, int y)
+{
+  unsigned char* row = scene.Window->GetPixelData(x0, y, x1, y, 0);
+  bool orange = false;
+  for (int x = 0; x <= x1 - x0; ++x)
+  {
+    const unsigned char* p = row + 3 * x;
+    // Orange, possibly at partial coverage (a 1 px line between two pixels): r high, g about
+    // r / 2, no blue.
+    orange = orange || (p[0] > 100 && std::abs(2 * p[1] - p[0]) < 0.3 * p[0] && p[2] < 30);
+  }
+  delete[] row;
+  return orange;
+}
+
+void TestProfiles()
+{
+  Scene scene(vtkFisheyeSliceFrame::XZ, PhantomBounds, UnitSpacing, 5.0);
+  Rep* rep = scene.Rep;
+  const double* c = rep->GetCenter();
+  const double center[3] = { c[0], c[1], c[2] };
+  Check(rep->GetProfile() == vtkFisheyeLensConstants::PROFILE_THESIS_TPS, "default profile");
+  CheckNear(rep->GetMagnification(), vtkFisheyeLensConstants::DefaultMagnification, 0.0,
+    "default Magnification");
+  rep->SetProfile(9);
+  Check(rep->GetProfile() == vtkFisheyeLensConstants::PROFILE_SARKAR_BROWN, "profile clamped");
+  rep->SetMagnification(40.0);
+  CheckNear(rep->GetMagnification(), 40.0, 0.0, "SetMagnification stores as given");
+  rep->SetMagnification(2.0);
+
+  // The inner ring at 15 world = 60 display px right of the centre (display 260, 200): drawn
+  // and grabbed for every profile but Sarkar-Brown.
+  scene.Renderer->SetBackground(0.5, 0.5, 0.5);
+  std::vector<vtkActor*> actors = Actors(rep);
+  int d[2];
+  for (int profile :
+    { vtkFisheyeLensConstants::PROFILE_THESIS_TPS, vtkFisheyeLensConstants::PROFILE_LINEAR,
+      vtkFisheyeLensConstants::PROFILE_GAUSSIAN, vtkFisheyeLensConstants::PROFILE_SARKAR_BROWN })
+  {
+    const std::string name = vtkFisheyeLensConstants::GetProfileName(profile);
+    const bool ring = profile != vtkFisheyeLensConstants::PROFILE_SARKAR_BROWN;
+    rep->SetProfile(profile);
+    rep->SetRadius(20.0);
+    rep->SetInnerRadius(15.0);
+    scene.Window->Render();
+    Check(rep->HasInnerRing() == ring, name + ": HasInnerRing");
+    Check(HasOrange(scene, 256, 264, 200) == ring,
+      name + ": inner ring pixels drawn: " + (ring ? "yes" : "no"));
+    Check(HasOrange(scene, 276, 284, 200), name + ": outline pixels drawn");
+    Check(actors.size() == 6 && actors[1]->GetVisibility() == ring &&
+        actors[4]->GetVisibility() == ring && actors[3]->GetVisibility(),
+      name + ": inner ring actors visible only with a ring");
+    scene.Offset(center, 15, 0, d);
+    Check(rep->ComputeInteractionState(d[0], d[1]) == (ring ? Rep::OnInnerRing : Rep::Inside),
+      name + ": at the inner ring: " + (ring ? "OnInnerRing" : "Inside"));
+    scene.Offset(center, 20, 0, d);
+    Check(rep->ComputeInteractionState(d[0], d[1]) == Rep::OnOutline, name + ": outline");
+  }
+
+  // Drag ranges of the inner ring (R = 40, Ri = 35 world = px; 4 display px per world unit).
+  struct DragCase
+  {
+    int profile;
+    double to, expect;
+    const char* what;
+  };
+  const DragCase drags[] = {
+    { vtkFisheyeLensConstants::PROFILE_THESIS_TPS, 10, 18, "thesis inward: R - 22" },
+    { vtkFisheyeLensConstants::PROFILE_THESIS_TPS, 45, 40, "thesis outward: R" },
+    { vtkFisheyeLensConstants::PROFILE_THESIS_TPS, 25, 25, "thesis inside the range" },
+    { vtkFisheyeLensConstants::PROFILE_LINEAR, 10, 10, "Linear inward: no R - 22 limit" },
+    { vtkFisheyeLensConstants::PROFILE_LINEAR, 45, 39, "Linear outward: R - 1 px" },
+    { vtkFisheyeLensConstants::PROFILE_GAUSSIAN, 0.25, 1, "Gaussian to the centre: 1 px" },
+    { vtkFisheyeLensConstants::PROFILE_GAUSSIAN, 45, 39, "Gaussian outward: R - 1 px" },
+  };
+  for (const DragCase& dc : drags)
+  {
+    const std::string name = std::string("inner ring drag, ") + dc.what;
+    rep->SetProfile(dc.profile);
+    rep->SetCenter(center);
+    rep->SetRadius(40.0);
+    rep->SetInnerRadius(35.0);
+    scene.Window->Render();
+    int a[2], b[2];
+    scene.Offset(center, 35, 0, a);
+    scene.Offset(center, dc.to, 0, b);
+    Check(rep->ComputeInteractionState(a[0], a[1]) == Rep::OnInnerRing, name + ": grabbed");
+    scene.Drag(a, b);
+    CheckNear(rep->GetInnerRadius(), dc.expect, 1e-9, name + ": Ri");
+    CheckNear(rep->GetRadius(), 40.0, 0.0, name + ": R kept");
+  }
+  // Sarkar-Brown: a press where the ring would be moves the lens; Ri stays.
+  rep->SetProfile(vtkFisheyeLensConstants::PROFILE_SARKAR_BROWN);
+  rep->SetCenter(center);
+  rep->SetRadius(40.0);
+  rep->SetInnerRadius(35.0);
+  scene.Window->Render();
+  int a[2], b[2];
+  scene.Offset(center, 35, 0, a);
+  scene.Offset(center, 30, 0, b);
+  scene.Drag(a, b);
+  CheckNear(rep->GetInnerRadius(), 35.0, 0.0, "Sarkar-Brown: no inner ring drag, Ri kept");
+  CheckNear(rep->GetCenter()[0], center[0] - 5.0, 1e-9, "Sarkar-Brown: the press moved the lens");
+  // The outline drag moves Ri along, clamped to the profile's range.
+  rep->SetProfile(vtkFisheyeLensConstants::PROFILE_LINEAR);
+  rep->SetCenter(center);
+  rep->SetRadius(40.0);
+  rep->SetInnerRadius(39.0);
+  scene.Window->Render();
+  scene.Offset(center, 40, 0, a);
+  scene.Offset(center, 30, 0, b);
+  scene.Drag(a, b);
+  CheckNear(rep->GetRadius(), 30.0, 1e-9, "Linear outline drag: R");
+  CheckNear(rep->GetInnerRadius(), 29.0, 1e-9, "Linear outline drag: Ri moves along");
+  rep->SetInnerRadius(40.0);
+  scene.Window->Render();
+  scene.Offset(center, 30, 0, a);
+  scene.Offset(center, 35, 0, b);
+  scene.Drag(a, b);
+  CheckNear(rep->GetRadius(), 35.0, 1e-9, "Linear outline drag from Ri = R: R");
+  CheckNear(rep->GetInnerRadius(), 34.0, 1e-9, "Linear outline drag from Ri = R: R - 1 px");
+  std::ostringstream os;
+  rep->Print(os);
+  Check(os.str().find("Profile: Linear") != std::string::npos &&
+      os.str().find("Magnification: 2") != std::string::npos,
+    "PrintSelf prints Profile and Magnification");
+}
 }
 
 int main(int, char*[])
@@ -298,6 +430,7 @@ int main(int, char*[])
   TestDrawing();
   TestCameraSide();
   TestCenterRules();
+  TestProfiles();
   const int failures = FisheyeTest::Failures();
   std::cout << "TestFisheyeLensRepresentation: " << failures << " failure(s)" << std::endl;
   return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;

@@ -4,11 +4,14 @@
  *          SetControlKey / SetShiftKey, then KeyPressEvent): every '+' / '-' / Ctrl variant on the
  *          main keyboard and the keypad, every clamp and the 1 px steps below 10 px, the events
  *          fired, follow-cursor mode (O) with the lens following mouse moves, settings kept
- *          across toggles, and a vtkFisheyeSliceFilter following the widget through its events.
+ *          across toggles, and a vtkFisheyeSliceFilter following the widget through its events;
+ *          the radial profiles' keys (Ctrl +/- scale Magnification by 1.25 within [1, 16],
+ *          + / - change Radius with the flat top moving along within [1, R - 1] px).
  */
 
 #include "FisheyeWidgetTestScene.h"
 
+#include "vtkFisheyeLensConstants.h"
 #include "vtkFisheyeSliceFilter.h"
 
 #include <cstdlib>
@@ -358,6 +361,97 @@ void TestFollowCursor(Scene& scene, double px, const std::string& n)
   widget->SetLensEnabled(1);
   widget->RemoveObserver(link);
 }
+
+void TestRadialKeys(Scene& scene, double px, const std::string& n)
+{
+  vtkFisheyeLensRepresentation* rep = scene.Rep;
+  for (int profile : { vtkFisheyeLensConstants::PROFILE_LINEAR,
+         vtkFisheyeLensConstants::PROFILE_GAUSSIAN, vtkFisheyeLensConstants::PROFILE_SARKAR_BROWN })
+  {
+    const std::string name = n + " " + vtkFisheyeLensConstants::GetProfileName(profile);
+    rep->SetProfile(profile);
+    rep->SetMagnification(2.0);
+    SetRadii(scene, 80, 70, px);
+    struct Case
+    {
+      const char* keySym;
+      char keyCode;
+      bool control, shift;
+      double factor;
+      const char* what;
+    };
+    const Case cases[] = {
+      { "plus", '+', true, true, 1.25, "Ctrl plus" },
+      { "KP_Add", 0, true, false, 1.25, "Ctrl keypad +" },
+      { "equal", '=', true, true, 1.25, "Ctrl Shift equal" },
+      { "minus", '-', true, false, 0.8, "Ctrl minus" },
+      { "KP_Subtract", 0, true, false, 0.8, "Ctrl keypad -" },
+    };
+    for (const Case& c : cases)
+    {
+      rep->SetMagnification(2.0);
+      SetRadii(scene, 80, 70, px);
+      scene.Key(c.keySym, c.keyCode, c.control, c.shift);
+      const std::string w = name + ": " + c.what;
+      CheckNear(rep->GetMagnification(), 2.0 * c.factor, 1e-12, w + ": Magnification");
+      CheckNear(rep->GetRadius() / px, 80, Tol, w + ": R kept");
+      CheckNear(rep->GetInnerRadius() / px, 70, Tol, w + ": Ri kept");
+      Check(scene.Passed(vtkCommand::KeyPressEvent) == 0, w + ": key consumed");
+      Check(scene.Starts() == 1 && scene.Interactions() == 1 && scene.Ends() == 1,
+        w + ": Start, Interaction, End once");
+    }
+    // At the ends of [1, 16]: a partial step, then nothing (no events).
+    rep->SetMagnification(15.0);
+    scene.Clear();
+    scene.Key("plus", '+', true, true);
+    CheckNear(rep->GetMagnification(), 16.0, 0.0, name + ": Ctrl + at 15 stops at 16");
+    scene.Clear();
+    scene.Key("plus", '+', true, true);
+    CheckNear(rep->GetMagnification(), 16.0, 0.0, name + ": Ctrl + at 16: 16");
+    Check(scene.Starts() + scene.Interactions() + scene.Ends() == 0, name + ": at 16 no events");
+    Check(scene.Passed(vtkCommand::KeyPressEvent) == 0, name + ": at 16 the key is still taken");
+    rep->SetMagnification(1.0);
+    scene.Clear();
+    scene.Key("minus", '-', true, false);
+    CheckNear(rep->GetMagnification(), 1.0, 0.0, name + ": Ctrl - at 1: 1");
+    Check(scene.Starts() + scene.Interactions() + scene.Ends() == 0, name + ": at 1 no events");
+    // A magnification out of range (from Python, say) is clamped by the next key.
+    rep->SetMagnification(40.0);
+    scene.Clear();
+    scene.Key("plus", '+', true, true);
+    CheckNear(rep->GetMagnification(), 16.0, 0.0, name + ": M 40 clamped to 16 by a key");
+    Check(scene.Ends() == 1, name + ": the clamp is a change");
+    // + / - : Radius steps, the flat top moves along, Magnification kept.
+    rep->SetMagnification(3.0);
+    SetRadii(scene, 80, 70, px);
+    scene.Key("plus", '+', false, true);
+    CheckNear(rep->GetRadius() / px, 90, Tol, name + ": + R");
+    CheckNear(rep->GetInnerRadius() / px, 80, Tol, name + ": + Ri moves along");
+    CheckNear(rep->GetMagnification(), 3.0, 0.0, name + ": + keeps M");
+    scene.Key("minus", '-', false, false);
+    scene.Key("minus", '-', false, false);
+    CheckNear(rep->GetRadius() / px, 70, Tol, name + ": - - R");
+    CheckNear(rep->GetInnerRadius() / px, 60, Tol, name + ": - - Ri");
+    // Ri = R (the thesis allows it) is taken one pixel in by the next key.
+    SetRadii(scene, 80, 80, px);
+    scene.Key("plus", '+', false, true);
+    CheckNear(rep->GetRadius() / px, 90, Tol, name + ": + from Ri = R: R");
+    CheckNear(rep->GetInnerRadius() / px, 89, Tol, name + ": + from Ri = R: Ri = R - 1");
+    // A small flat top (below the thesis' R - 22) is kept.
+    SetRadii(scene, 100, 10, px);
+    scene.Key("plus", '+', false, true);
+    CheckNear(rep->GetInnerRadius() / px, 20, Tol, name + ": + with Ri 10: Ri 20 (thesis: 88)");
+  }
+  // Thesis TPS: Ctrl keys change Ri, never Magnification.
+  rep->SetProfile(vtkFisheyeLensConstants::PROFILE_THESIS_TPS);
+  rep->SetMagnification(3.0);
+  SetRadii(scene, 80, 70, px);
+  scene.Key("plus", '+', true, true);
+  CheckNear(rep->GetInnerRadius() / px, 68, Tol, n + " thesis: Ctrl + Ri - 2 px");
+  CheckNear(rep->GetMagnification(), 3.0, 0.0, n + " thesis: Ctrl + keeps Magnification");
+  rep->SetMagnification(2.0);
+  SetRadii(scene, 80, 70, px);
+}
 }
 
 int main(int, char*[])
@@ -369,6 +463,7 @@ int main(int, char*[])
     TestEveryKey(xz, 1.0, "XZ");
     TestClamps(xz, 1.0, "XZ");
     TestFollowCursor(xz, 1.0, "XZ");
+    TestRadialKeys(xz, 1.0, "XZ");
   }
   {
     const double bounds[6] = { 0, 50, 0, 25, 0, 20 };
@@ -377,6 +472,7 @@ int main(int, char*[])
     TestEveryKey(xy, 0.25, "XY px 0.25");
     TestClamps(xy, 0.25, "XY px 0.25");
     TestFollowCursor(xy, 0.25, "XY px 0.25");
+    TestRadialKeys(xy, 0.25, "XY px 0.25");
     std::ostringstream os;
     xy.Widget->Print(os);
     Check(os.str().find("FollowCursor") != std::string::npos &&
