@@ -195,7 +195,9 @@
           Radius. Sarkar-Brown: the graphical fisheye of Sarkar and Brown with distortion
           Magnification - 1 (Inner Radius unused). With Linear, Gaussian and Sarkar-Brown every
           point at or beyond Radius is exactly the unlensed slice, and the lens costs about a
-          copy of the slice.
+          copy of the slice. In the Lens group a change applies at once; choosing Linear or
+          Gaussian moves an Inner Radius that is not inside the lens one pixel in (the flat top
+          must be smaller than Radius).
         </Documentation>
       </IntVectorProperty>
 
@@ -209,7 +211,8 @@
           Centre magnification of the Linear, Gaussian and Sarkar-Brown profiles, from 1 (no
           magnification) to 16; default 2. Linear and Gaussian show their flat top (Inner
           Radius) magnified uniformly by this factor. Thesis TPS ignores it: its magnification
-          follows from Radius and Inner Radius.
+          follows from Radius and Inner Radius. In the render view Ctrl + multiplies it by 1.25
+          and Ctrl - divides it by 1.25 (radial profiles only).
         </Documentation>
       </DoubleVectorProperty>
 
@@ -318,14 +321,22 @@
         <Property function="Center" name="Center" />
         <Property function="Radius" name="Radius" />
         <Property function="InnerRadius" name="InnerRadius" />
+        <Property function="Profile" name="Profile" />
+        <Property function="Magnification" name="Magnification" />
         <Property function="Input" name="Input" />
         <Documentation>
           The lens, with an interactive widget in the render view (in the Orthographic Slice View:
           in the pane of Slice Orientation): drag inside the lens to move
-          it, drag its outline to change Radius and its inner ring to change Inner Radius; key O
-          toggles the lens at the cursor (it then follows the mouse), + / - change Radius and
-          Ctrl + / Ctrl - the magnification. The widget lies in the plane of Slice Orientation
-          and Slice Index.
+          it, drag its outline to change Radius and its inner ring to change Inner Radius (not
+          shown for Sarkar-Brown, which does not use it); key O toggles the lens at the cursor
+          (it then follows the mouse), + / - change Radius and Ctrl + / Ctrl - the
+          magnification: for Thesis TPS by changing Inner Radius (2 pixels), for the radial
+          profiles by multiplying Magnification by 1.25 or dividing it by 1.25 (within 1 to
+          16). The lens changes apply at once, without Apply, one undo step each. While the
+          widget is shown, the group reads out the true source of the pixel under the mouse
+          pointer: its world position in the input, the nearest voxel, the input's value there
+          and the local magnification. The widget lies in the plane of Slice Orientation and
+          Slice Index.
         </Documentation>
       </PropertyGroup>
       <PropertyGroup label="Sampling">
@@ -345,7 +356,8 @@
     <Proxy name="FisheyeLensRepresentation" class="vtkFisheyeLensRepresentation">
       <Documentation>
         Draws the fish-eye lens in its slice plane (orange outline at Radius, thinner ring at
-        Inner Radius, centre cross) and maps mouse motion to lens changes.
+        Inner Radius unless the profile is Sarkar-Brown, centre cross) and maps mouse motion to
+        lens changes.
       </Documentation>
       <IntVectorProperty name="Visibility" command="SetVisibility"
                          number_of_elements="1" default_values="1">
@@ -412,6 +424,30 @@
         <SimpleDoubleInformationHelper />
         <Documentation>The inner radius as the widget has it.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="Profile" command="SetProfile"
+                         number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Thesis TPS" />
+          <Entry value="1" text="Linear" />
+          <Entry value="2" text="Gaussian" />
+          <Entry value="3" text="Sarkar-Brown" />
+        </EnumerationDomain>
+        <Documentation>
+          The filter's lens profile: what the inner ring is (Thesis TPS: the ring shown on the
+          outline; Linear, Gaussian: the flat top; Sarkar-Brown: none, not drawn) and what
+          Ctrl + / Ctrl - change (Inner Radius for Thesis TPS, Magnification otherwise).
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Magnification" command="SetMagnification"
+                            number_of_elements="1" default_values="2"
+                            information_property="MagnificationInfo">
+        <DoubleRangeDomain name="range" />
+        <Documentation>Centre magnification of the radial profiles (Ctrl + / Ctrl - scale it by 1.25).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MagnificationInfo" command="GetMagnification" information_only="1">
+        <SimpleDoubleInformationHelper />
+        <Documentation>The magnification as the widget has it.</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="LensEnabled" command="SetLensVisibility"
                          number_of_elements="1" default_values="1"
                          information_property="LensEnabledInfo">
@@ -470,6 +506,9 @@
           <Property name="RadiusInfo" />
           <Property name="InnerRadius" />
           <Property name="InnerRadiusInfo" />
+          <Property name="Profile" />
+          <Property name="Magnification" />
+          <Property name="MagnificationInfo" />
           <Property name="LensEnabled" />
           <Property name="LensEnabledInfo" />
         </ExposedProperties>

@@ -2,26 +2,39 @@
 #include "ui_pqFisheyeLensPropertyWidget.h"
 
 #include "pqApplicationCore.h"
+#include "pqComboBoxDomain.h"
 #include "pqCoreUtilities.h"
 #include "pqProxy.h"
 #include "pqServerManagerModel.h"
+#include "pqSignalAdaptors.h"
 #include "pqUndoStack.h"
 #include "pqView.h"
+#include "vtkClientServerStream.h"
 #include "vtkCommand.h"
+#include "vtkFisheyeLensConstants.h"
+#include "vtkFisheyeLensRepresentation.h"
+#include "vtkFisheyeLensSizing.h"
 #include "vtkFisheyeSliceFilter.h"
+#include "vtkFisheyeSliceFrame.h"
 #include "vtkPVDataInformation.h"
+#include "vtkRenderWindowInteractor.h"
+#include "vtkRenderer.h"
 #include "vtkSMIntVectorProperty.h"
 #include "vtkSMNewWidgetRepresentationProxy.h"
 #include "vtkSMPropertyGroup.h"
 #include "vtkSMPropertyHelper.h"
+#include "vtkSMRenderViewProxy.h"
+#include "vtkSMSession.h"
 #include "vtkSMSourceProxy.h"
 #include "vtkSMTrace.h"
 #include "vtkSMUncheckedPropertyHelper.h"
 #include "vtkSMViewProxy.h"
 
+#include <QComboBox>
 #include <QCoreApplication>
 #include <QKeyEvent>
 #include <QLabel>
+#include <QTimer>
 #include <QtDebug>
 
 #include <algorithm>
@@ -104,6 +117,61 @@ pqFisheyeLensPropertyWidget::pqFisheyeLensPropertyWidget(
   {
     qCritical("Missing required property for function 'InnerRadius'.");
   }
+  this->InnerRadiusField = ui.innerRadius;
+  if (vtkSMProperty* profile = smgroup->GetProperty("Profile"))
+  {
+    // As ParaView's own enumeration widgets (pqIntVectorPropertyWidget) link a combo box.
+    new pqComboBoxDomain(ui.profile, profile);
+    pqSignalAdaptorComboBox* adaptor = new pqSignalAdaptorComboBox(ui.profile);
+    this->addPropertyLink(adaptor, "currentData", SIGNAL(currentTextChanged(QString)), profile);
+    this->labelAndTooltip(profile, ui.profileLabel, { ui.profile });
+    pqCoreUtilities::connect(
+      profile, vtkCommand::UncheckedPropertyModifiedEvent, this, SLOT(profileChanged()));
+    pqCoreUtilities::connect(profile, vtkCommand::ModifiedEvent, this, SLOT(profileChanged()));
+  }
+  else
+  {
+    ui.profileLabel->hide();
+    ui.profile->hide();
+  }
+  if (vtkSMProperty* magnification = smgroup->GetProperty("Magnification"))
+  {
+    this->addPropertyLink(ui.magnification, "text2", changed, magnification);
+    this->labelAndTooltip(magnification, ui.magnificationLabel, { ui.magnification });
+    this->MagnificationField = ui.magnification;
+  }
+  else
+  {
+    ui.magnificationLabel->hide();
+    ui.magnification->hide();
+  }
+  this->Hint = ui.hint;
+  this->ReadoutSource = ui.readoutSource;
+  this->ReadoutVoxel = ui.readoutVoxel;
+  this->ReadoutValue = ui.readoutValue;
+  this->ReadoutMagnification = ui.readoutMagnification;
+  if (!smproxy->GetProperty("ProbeResult"))
+  {
+    ui.readout->hide();
+  }
+  // The read-out's throttle: a probe at once, then at most one per interval (the last position).
+  this->ReadoutTimer = new QTimer(this);
+  this->ReadoutTimer->setSingleShot(true);
+  this->ReadoutTimer->setInterval(ReadoutInterval());
+  QObject::connect(this->ReadoutTimer, &QTimer::timeout, this,
+    [this]()
+    {
+      if (this->ReadoutPending)
+      {
+        this->ReadoutPending = false;
+        this->updateReadout();
+        this->ReadoutTimer->start();
+      }
+    });
+  // Every update of the filter may change what the pixel under the cursor shows.
+  pqCoreUtilities::connect(smproxy, vtkCommand::UpdateDataEvent, this, SLOT(updateReadout()));
+  this->profileChanged();
+
   if (vtkSMProperty* enabled = smgroup->GetProperty("LensEnabled"))
   {
     this->addPropertyLink(ui.lensEnabled, "checked", SIGNAL(toggled(bool)), enabled);
@@ -191,13 +259,15 @@ pqFisheyeLensPropertyWidget::~pqFisheyeLensPropertyWidget()
   {
     this->KeyWidget->removeEventFilter(this);
   }
+  this->observeInteractor(nullptr);
 }
 
 //-----------------------------------------------------------------------------
 std::vector<vtkSMProperty*> pqFisheyeLensPropertyWidget::lensProperties() const
 {
   std::vector<vtkSMProperty*> props;
-  for (const char* function : { "Center", "Radius", "InnerRadius", "LensEnabled" })
+  for (const char* function :
+    { "Center", "Radius", "InnerRadius", "LensEnabled", "Profile", "Magnification" })
   {
     if (vtkSMProperty* prop = this->propertyGroup()->GetProperty(function))
     {
@@ -474,6 +544,9 @@ vtkSMProperty* pqFisheyeLensPropertyWidget::orthographicSlicePosition() const
 void pqFisheyeLensPropertyWidget::setView(pqView* pview)
 {
   this->Superclass::setView(pview);
+  vtkSMRenderViewProxy* renderView =
+    vtkSMRenderViewProxy::SafeDownCast(this->view() ? this->view()->getViewProxy() : nullptr);
+  this->observeInteractor(renderView ? renderView->GetInteractor() : nullptr);
   QWidget* keyWidget = this->view() ? this->view()->widget() : nullptr;
   if (keyWidget != this->KeyWidget)
   {
@@ -777,4 +850,223 @@ void pqFisheyeLensPropertyWidget::recenterOnSlice()
   vtkSMPropertyHelper(wdgProxy, "Center").Set(center, 3);
   wdgProxy->UpdateVTKObjects();
   this->lensEdited();
+}
+
+//-----------------------------------------------------------------------------
+void pqFisheyeLensPropertyWidget::profileChanged()
+{
+  vtkSMProperty* profileProp = this->propertyGroup()->GetProperty("Profile");
+  if (!profileProp)
+  {
+    return;
+  }
+  using namespace vtkFisheyeLensConstants;
+  const int profile = vtkSMUncheckedPropertyHelper(profileProp).GetAsInt();
+  const bool radial = IsRadialProfile(profile);
+  if (this->MagnificationField)
+  {
+    this->MagnificationField->setEnabled(radial);
+  }
+  if (this->InnerRadiusField)
+  {
+    this->InnerRadiusField->setEnabled(profile != PROFILE_SARKAR_BROWN);
+  }
+  if (this->Hint)
+  {
+    const QString drag = profile == PROFILE_SARKAR_BROWN
+      ? tr("Drag inside the lens to move it, its outline to resize.")
+      : tr("Drag inside the lens to move it, its outline or inner ring to resize.");
+    const QString ctrl = radial ? tr("magnification &times; 1.25 / &divide; 1.25")
+                                : tr("magnification (inner radius)");
+    this->Hint->setText(QString("<p>%1 <b>O</b>: %2; <b>+</b> / <b>-</b>: %3; <b>Ctrl +</b> / "
+                                "<b>Ctrl -</b>: %4.</p>")
+                          .arg(drag, tr("lens on/off at the cursor (it then follows the mouse)"),
+                            tr("radius"), ctrl));
+  }
+  const bool edited = profile != vtkSMPropertyHelper(profileProp).GetAsInt();
+  const bool changed = profile != this->ShownProfile;
+  this->ShownProfile = profile;
+  if (!edited || !changed || (profile != PROFILE_LINEAR && profile != PROFILE_GAUSSIAN))
+  {
+    return;
+  }
+  // A panel edit to a flat-top profile: the flat top must lie inside the lens (the thesis
+  // allows Inner Radius = Radius). The pending Inner Radius goes with the Profile edit.
+  vtkSMProperty* radiusProp = this->propertyGroup()->GetProperty("Radius");
+  vtkSMProperty* innerProp = this->propertyGroup()->GetProperty("InnerRadius");
+  double bounds[6], spacing[3];
+  int extent[6];
+  if (!radiusProp || !innerProp || !this->inputGeometry(bounds, spacing, extent))
+  {
+    return;
+  }
+  int u, v, n;
+  vtkFisheyeSliceFrame::GetAxes(
+    vtkSMUncheckedPropertyHelper(this->proxy(), "SliceOrientation").GetAsInt(), u, v, n);
+  const double px = std::min(spacing[u], spacing[v]);
+  const double radius = vtkSMUncheckedPropertyHelper(radiusProp).GetAsDouble();
+  const double inner = vtkSMUncheckedPropertyHelper(innerProp).GetAsDouble();
+  if (!(px > 0.0) || !(radius > 0.0))
+  {
+    return;
+  }
+  double range[2];
+  vtkFisheyeLensSizing::GetInnerRadiusRange(profile, px, radius, range);
+  if (!(inner >= range[0] && inner <= range[1]))
+  {
+    vtkSMUncheckedPropertyHelper(innerProp).Set(std::min(std::max(inner, range[0]), range[1]));
+  }
+}
+
+//-----------------------------------------------------------------------------
+void pqFisheyeLensPropertyWidget::observeInteractor(vtkRenderWindowInteractor* interactor)
+{
+  if (interactor == this->ReadoutInteractor && (interactor || this->ReadoutObservers.empty()))
+  {
+    return;
+  }
+  if (this->ReadoutInteractor)
+  {
+    for (unsigned long observer : this->ReadoutObservers)
+    {
+      this->ReadoutInteractor->RemoveObserver(observer);
+    }
+  }
+  this->ReadoutObservers.clear();
+  this->ReadoutInteractor = interactor;
+  if (interactor)
+  {
+    // Above the widgets' priority: a drag that the lens widget takes still moves the read-out.
+    for (unsigned long event : { vtkCommand::MouseMoveEvent, vtkCommand::LeaveEvent })
+    {
+      this->ReadoutObservers.push_back(interactor->AddObserver(
+        event, this, &pqFisheyeLensPropertyWidget::onViewMouseEvent, 10.0f));
+    }
+  }
+  this->CursorOnSlice = false;
+  this->showReadout(nullptr);
+}
+
+//-----------------------------------------------------------------------------
+void pqFisheyeLensPropertyWidget::onViewMouseEvent(
+  vtkObject* vtkNotUsed(caller), unsigned long event, void* vtkNotUsed(callData))
+{
+  const bool wasOnSlice = this->CursorOnSlice;
+  this->CursorOnSlice = event == vtkCommand::MouseMoveEvent && this->ReadoutInteractor &&
+    this->cursorOutputPoint(this->ReadoutInteractor->GetEventPosition(), this->CursorPoint);
+  if (!this->CursorOnSlice)
+  {
+    this->ReadoutPending = false;
+    if (wasOnSlice)
+    {
+      this->showReadout(nullptr);
+    }
+    return;
+  }
+  if (this->ReadoutTimer->isActive())
+  {
+    this->ReadoutPending = true;
+    return;
+  }
+  this->updateReadout();
+  this->ReadoutTimer->start();
+}
+
+//-----------------------------------------------------------------------------
+bool pqFisheyeLensPropertyWidget::cursorOutputPoint(const int display[2], double point[3])
+{
+  vtkSMNewWidgetRepresentationProxy* wdgProxy = this->widgetProxy();
+  vtkSMProxy* repProxy = wdgProxy ? wdgProxy->GetRepresentationProxy() : nullptr;
+  vtkFisheyeLensRepresentation* rep = repProxy
+    ? vtkFisheyeLensRepresentation::SafeDownCast(repProxy->GetClientSideObject())
+    : nullptr;
+  // The output shown must be the one of the slice the widget is on.
+  if (!rep || !rep->GetRenderer() || !this->isSelected() || !this->isWidgetVisible() ||
+    !this->canApplyLive())
+  {
+    return false;
+  }
+  double world[3], bounds[6], spacing[3];
+  int extent[6];
+  if (!rep->GetRenderer()->IsInViewport(display[0], display[1]) ||
+    !rep->DisplayToSlice(display[0], display[1], world) ||
+    !this->inputGeometry(bounds, spacing, extent))
+  {
+    return false;
+  }
+  // The output point whose pixel is under the cursor (pixels extend half a spacing around it).
+  int u, v, n;
+  vtkFisheyeSliceFrame::GetAxes(rep->GetSliceOrientation(), u, v, n);
+  for (int a : { u, v })
+  {
+    const double index = (world[a] - bounds[2 * a]) / spacing[a];
+    const int last = extent[2 * a + 1] - extent[2 * a];
+    if (!(index >= -0.5 && index <= last + 0.5))
+    {
+      return false;
+    }
+    point[a] = bounds[2 * a] + std::min(std::max(std::lround(index), 0L), long(last)) * spacing[a];
+  }
+  point[n] = rep->GetSlicePosition();
+  return true;
+}
+
+//-----------------------------------------------------------------------------
+void pqFisheyeLensPropertyWidget::updateReadout()
+{
+  vtkSMProxy* filter = this->proxy();
+  vtkSMProperty* resultProp = filter ? filter->GetProperty("ProbeResult") : nullptr;
+  if (!this->CursorOnSlice || !resultProp || !filter->GetSession())
+  {
+    this->showReadout(nullptr);
+    return;
+  }
+  // Straight to the filter's VTK object (SetProbePoint does not modify it): no property, so no
+  // undo step, trace line, state entry or pending Apply.
+  vtkClientServerStream stream;
+  stream << vtkClientServerStream::Invoke << VTKOBJECT(filter) << "SetProbePoint"
+         << this->CursorPoint[0] << this->CursorPoint[1] << this->CursorPoint[2]
+         << vtkClientServerStream::End;
+  filter->GetSession()->ExecuteStream(filter->GetLocation(), stream);
+  filter->UpdatePropertyInformation(resultProp);
+  double result[vtkFisheyeSliceFilter::ProbeResultSize];
+  if (vtkSMPropertyHelper(resultProp).GetNumberOfElements() !=
+    static_cast<unsigned int>(vtkFisheyeSliceFilter::ProbeResultSize))
+  {
+    this->showReadout(nullptr);
+    return;
+  }
+  vtkSMPropertyHelper(resultProp).Get(result, vtkFisheyeSliceFilter::ProbeResultSize);
+  this->showReadout(result[0] == 1.0 ? result : nullptr);
+}
+
+//-----------------------------------------------------------------------------
+void pqFisheyeLensPropertyWidget::showReadout(const double* result)
+{
+  if (!this->ReadoutSource)
+  {
+    return;
+  }
+  const QString none = QString::fromUtf8("\u2014");
+  auto number = [&](double value)
+  { return std::isfinite(value) ? QString::number(value, 'g', 7) : none; };
+  if (!result)
+  {
+    for (QLabel* label :
+      { this->ReadoutSource, this->ReadoutVoxel, this->ReadoutValue, this->ReadoutMagnification })
+    {
+      label->setText(none);
+    }
+    return;
+  }
+  this->ReadoutSource->setText(
+    QString("%1, %2, %3").arg(number(result[1]), number(result[2]), number(result[3])));
+  this->ReadoutVoxel->setText(
+    QString("%1, %2, %3").arg(number(result[4]), number(result[5]), number(result[6])));
+  this->ReadoutValue->setText(number(result[7]));
+  const double areal = result[8];
+  this->ReadoutMagnification->setText(std::isfinite(areal) && areal > 0.0
+      ? tr("%1 (area), %2 (linear)")
+          .arg(QString::number(areal, 'f', 3), QString::number(std::sqrt(areal), 'f', 3))
+      : none);
 }

@@ -4,10 +4,27 @@
  *          the render view.
  *
  * Created for `<PropertyGroup label="Lens" panel_widget="InteractiveFisheyeLens">`. The group's
- * functions Center, Radius, InnerRadius and LensEnabled are linked to the widget proxy
- * (FisheyeLensWidgetRepresentation) of the same names, Input is the data source. The panel shows
- * numeric fields for Center, Radius and Inner Radius, a "Show lens" check box (the widget's
- * visibility) and a "Re-centre on slice" button.
+ * functions Center, Radius, InnerRadius, LensEnabled, Profile and Magnification are linked to the
+ * widget proxy (FisheyeLensWidgetRepresentation) of the same names, Input is the data source.
+ * The panel shows a Profile combo box, numeric fields for Center, Radius, Inner Radius and
+ * Magnification, a "Show lens" check box (the widget's visibility), a "Re-centre on slice"
+ * button and the read-out under the cursor. Magnification is enabled for the radial profiles
+ * only (Thesis TPS ignores it), Inner Radius for all but Sarkar-Brown (which does not use it);
+ * choosing Linear or Gaussian moves an Inner Radius outside [1, R - 1] px into it, in the same
+ * undo step (their flat top must lie inside the lens).
+ *
+ * Read-out under the cursor: while the lens widget is shown and the mouse pointer is over the
+ * lens' slice in the view, the "Under the cursor" box shows where the pixel under the pointer
+ * really comes from: the filter's probe (ProbePoint / ProbeResult) for the output point nearest
+ * to the pointer's world position on the slice plane: the true source position, the nearest
+ * input voxel, the input's value there and the local magnification (areal and linear). The
+ * pointer's position is taken from the view's interactor on the client (mouse moves, also
+ * during drags), intersected with the slice plane by the lens representation, and probed at
+ * most every ReadoutInterval() ms (the last position always); the probe point is pushed to the
+ * filter's VTK object with a client-server stream, so it neither modifies the filter proxy
+ * nor enters undo, trace or state, and works in builtin and client-server sessions alike.
+ * After every update of the filter (a lens change) the last position is probed again. Off the
+ * slice, outside the view or with the widget hidden the box shows "—".
  *
  * The widget follows the filter's slice: its SliceOrientation is the filter's, its
  * SlicePosition origin[n] + SliceIndex * spacing[n] along the slice normal n, and its image
@@ -55,7 +72,9 @@
 
 class QCheckBox;
 class QLabel;
+class QTimer;
 class vtkObject;
+class vtkRenderWindowInteractor;
 class vtkSMProperty;
 
 class pqFisheyeLensPropertyWidget : public pqInteractivePropertyWidget
@@ -72,6 +91,11 @@ public:
    * Annotation on the filter proxy asking a new panel widget for follow-cursor mode.
    */
   static const char* FollowCursorAnnotation() { return "FisheyeLens.FollowCursor"; }
+
+  /**
+   * Shortest time between two probes of the read-out under the cursor, in ms (50: 20 Hz).
+   */
+  static int ReadoutInterval() { return 50; }
 
 public Q_SLOTS:
   /**
@@ -139,6 +163,17 @@ protected Q_SLOTS:
    */
   void restartLensStroke();
 
+  /**
+   * Profile changed (panel, widget, undo): enable Magnification and Inner Radius for it, and
+   * for a panel edit to Linear or Gaussian keep the flat top inside the lens.
+   */
+  void profileChanged();
+
+  /**
+   * Probe the filter at the last cursor position on the slice and show the result (or "—").
+   */
+  void updateReadout();
+
 protected:
   /**
    * Takes the lens keys from ParaView's + / - shortcuts in the view (ShortcutOverride).
@@ -180,6 +215,15 @@ private:
   // End follow-cursor mode in the widget, which ends a followed stroke (EndInteractionEvent).
   void endFollowing();
 
+  // Observe the view's interactor for the read-out (mouse moves, leaving the view).
+  void observeInteractor(vtkRenderWindowInteractor* interactor);
+  // A mouse move or a leave of the view: remember where the cursor is on the slice, if it is.
+  void onViewMouseEvent(vtkObject* caller, unsigned long event, void* callData);
+  // The output point (world) nearest to the cursor's point on the slice; false off the slice.
+  bool cursorOutputPoint(const int display[2], double point[3]);
+  // Show a probe result (9 values, vtkFisheyeSliceFilter::GetProbeResult) or "—" (nullptr).
+  void showReadout(const double* result);
+
   QCheckBox* ShowLens = nullptr;
   // The Slice Orientation the lens values in the panel belong to.
   int LensOrientation = -1;
@@ -195,6 +239,26 @@ private:
   QPointer<QWidget> KeyWidget;
   // What placeWidget() last pushed to the widget proxy: bounds, spacing, orientation, position.
   std::vector<double> PlacedSlice;
+
+  // Profile-dependent fields and hint.
+  QWidget* MagnificationField = nullptr;
+  QWidget* InnerRadiusField = nullptr;
+  QLabel* Hint = nullptr;
+  // The applied or pending Profile the panel last saw (-1: none yet).
+  int ShownProfile = -1;
+
+  // The read-out: its labels, the observed interactor, the throttle and the cursor's output
+  // point on the slice (valid when CursorOnSlice).
+  QLabel* ReadoutSource = nullptr;
+  QLabel* ReadoutVoxel = nullptr;
+  QLabel* ReadoutValue = nullptr;
+  QLabel* ReadoutMagnification = nullptr;
+  vtkWeakPointer<vtkRenderWindowInteractor> ReadoutInteractor;
+  std::vector<unsigned long> ReadoutObservers;
+  QTimer* ReadoutTimer = nullptr;
+  bool CursorOnSlice = false;
+  bool ReadoutPending = false;
+  double CursorPoint[3] = { 0.0, 0.0, 0.0 };
 };
 
 #endif
