@@ -10,6 +10,7 @@
 #   Plugin.XMLDocumentation                       every property documented, pvpython names
 #   Plugin.MainJob.Headless / Plugin.GUI.MainJobScene   the main job's scene, pvpython and GUI
 #   Plugin.GUI.RealInput                          real X keys and drag in the main job's GUI
+#   Plugin.GUI.ProfilesRealInput                  Profile / Magnification and the read-out, real X
 #   pv.FisheyeLens*                               XML GUI tests of the interactive lens (below)
 #
 # The rendering and GUI tests need an X display: scripts/test.sh runs ctest under xvfb-run.
@@ -114,6 +115,18 @@ add_test(NAME Plugin.GUI.RealInput
 set_tests_properties(Plugin.GUI.RealInput PROPERTIES
   FIXTURES_REQUIRED FisheyePhantomFull LABELS "FisheyeLens;Plugin;GUI" TIMEOUT 300
   # One X server for the suite: no other GUI test may take the pointer and keyboard meanwhile.
+  RUN_SERIAL ON
+  FAIL_REGULAR_EXPRESSION "FAIL:|Traceback")
+
+# Lens profiles and the read-out under the cursor in the GUI, real X input: the Profile combo box,
+# Ctrl + / Ctrl - on Magnification (live, one undo step each), the read-out equal to a fresh
+# filter's probe under the cursor, "—" off the slice. Needs python3-pyqt5 to read the panel.
+add_test(NAME Plugin.GUI.ProfilesRealInput
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/GUI/TestFisheyeProfilesRealInput.py"
+    "$<TARGET_FILE:ParaView::paraview>" "$<TARGET_FILE_DIR:FisheyeLens>" "${_fisheye_small}"
+    "${PROJECT_SOURCE_DIR}/scripts" "${_fisheye_temp}/ProfilesRealInput")
+set_tests_properties(Plugin.GUI.ProfilesRealInput PROPERTIES
+  FIXTURES_REQUIRED FisheyePhantomSmall LABELS "FisheyeLens;Plugin;GUI" TIMEOUT 300
   RUN_SERIAL ON
   FAIL_REGULAR_EXPRESSION "FAIL:|Traceback")
 

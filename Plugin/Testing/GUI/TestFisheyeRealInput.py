@@ -2,8 +2,8 @@
 
     python3 TestFisheyeRealInput.py PARAVIEW PLUGIN_DIR PHANTOM.mhd SCRIPTS_DIR WORK_DIR
 
-Starts the main job's GUI scene (scripts/fisheye_gui.py through fisheye_gui_probe.py) on the
-display in $DISPLAY, then with real key presses and a real mouse drag (xdotool: the X server's
+Starts the main job's GUI scene (scripts/fisheye_gui.py through fisheye_gui_probe.py, by
+fisheye_gui_driver.Session) on the display in $DISPLAY, then with real key presses and a real mouse drag (xdotool: the X server's
 input path, which ParaView's own XML test playback does not take) checks that
   - + (Shift =), keypad +, - and Ctrl - change Radius / Inner Radius by the documented steps
     (10 px for Radius, with Inner Radius moving along; Ctrl -: Inner Radius 2 px larger): they
@@ -17,12 +17,12 @@ input path, which ParaView's own XML test playback does not take) checks that
     the followed moves with their drop (a click) are one undo step that Ctrl+Z takes back.
 Prints "FAIL: ..." for each failed check and exits non-zero.
 """
-import json
 import os
-import shutil
-import subprocess
 import sys
 import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from fisheye_gui_driver import Session, xdotool  # noqa: E402
 
 paraview, plugin_dir, phantom, scripts_dir, work = sys.argv[1:6]
 failures = []
@@ -34,92 +34,12 @@ def check(condition, message):
         failures.append(message)
 
 
-def xdotool(*args):
-    return subprocess.run(["xdotool"] + [str(a) for a in args], check=True,
-                          capture_output=True, text=True).stdout
-
-
-probe_dir = os.path.join(work, "probe")
-shutil.rmtree(work, ignore_errors=True)
-os.makedirs(probe_dir)
-# Fresh user settings with the welcome dialog off (its modal window would take the input).
-config = os.path.join(work, "config")
-os.makedirs(os.path.join(config, "ParaView"))
-# pqSettings' file is ParaView<full version>.ini ("paraview version 5.11.0").
-version = subprocess.run([paraview, "--version"], capture_output=True, text=True,
-                         env=dict(os.environ, QT_QPA_PLATFORM="offscreen")).stdout.split()[-1]
-with open(os.path.join(config, "ParaView", "ParaView%s.ini" % version), "w") as handle:
-    handle.write("[General]\nGeneralSettings.ShowWelcomeDialog=0\n")
-env = dict(os.environ, XDG_CONFIG_HOME=config, HOME=work, PV_PLUGIN_PATH=plugin_dir,
-           PYTHONPATH=scripts_dir + os.pathsep + os.path.dirname(os.path.abspath(__file__)),
-           FISHEYE_PLUGIN=os.path.join(plugin_dir, "FisheyeLens.so"), FISHEYE_DATA=phantom,
-           FISHEYE_PROBE_DIR=probe_dir)
-log = open(os.path.join(work, "paraview.log"), "w")
-gui = subprocess.Popen([paraview, "--script=" + os.path.join(
-    os.path.dirname(os.path.abspath(__file__)), "fisheye_gui_probe.py")],
-    env=env, stdout=log, stderr=subprocess.STDOUT)
-
-
-def ask(timeout=60.0):
-    reply_path = os.path.join(probe_dir, "reply")
-    if os.path.exists(reply_path):
-        os.remove(reply_path)
-    with open(os.path.join(probe_dir, "command"), "w") as handle:
-        handle.write("state")
-    end = time.time() + timeout
-    while time.time() < end:
-        if os.path.exists(reply_path):
-            with open(reply_path) as handle:
-                reply = json.load(handle)
-            if "error" in reply:
-                raise RuntimeError("probe: " + reply["error"])
-            return reply
-        if gui.poll() is not None:
-            raise RuntimeError("ParaView exited (%s)" % gui.returncode)
-        time.sleep(0.05)
-    raise RuntimeError("probe did not answer")
-
-
-def settle():
-    """Waits until ParaView has handled the input (the probe answers between events)."""
-    time.sleep(0.3)
-    return ask()
-
-
+session = Session(paraview, plugin_dir, phantom, scripts_dir, work)
+settle, to_screen, to_world = session.settle, session.to_screen, session.to_world
 try:
-    state = ask(timeout=120.0)  # the scene is built and the event loop runs
-    window = xdotool("search", "--onlyvisible", "--name", "^ParaView 5").split()[0]
-    xdotool("windowmove", window, 0, 0)
-    xdotool("windowsize", window, 1200, 900)
-    time.sleep(1.0)
-    px = state["world_per_pixel"]
+    state = state0 = session.place_window()
+    px = session.px
     spacing = 10.5  # the phantom's voxel size: 1 lens px
-    # Where the view is on the screen: move the mouse into the middle of the window and read the
-    # event position the view's interactor saw (VTK's y axis points up).
-    xdotool("mousemove", 700, 450)
-    xdotool("mousemove", 701, 451)
-    state = settle()
-    px = state["world_per_pixel"]
-    ex, ey = state["event_position"]
-    height = state["view_size"][1]
-    left, top = 701 - ex, 451 - (height - 1 - ey)
-
-    def to_screen(world_u, world_v):
-        """Screen position of an in-plane point (x, z) of the XZ slice (camera along +y)."""
-        cx, _, cz = state0["applied"]["Center"]
-        cex, cey = centre_px
-        return (int(round(left + cex + (world_u - cx) / px)),
-                int(round(top + (height - 1 - cey) - (world_v - cz) / px)))
-
-    def to_world(sx, sy):
-        """The in-plane point (x, z) under a screen position (inverse of to_screen)."""
-        cx, _, cz = state0["applied"]["Center"]
-        cex, cey = centre_px
-        return (cx + (sx - left - cex) * px, cz - (sy - top - (height - 1 - cey)) * px)
-
-    state0 = state
-    # The lens centre in display pixels: the camera is centred on it (the main job's 2D view).
-    centre_px = (state["view_size"][0] / 2.0, state["view_size"][1] / 2.0)
     r0, ri0 = state["applied"]["Radius"], state["applied"]["InnerRadius"]
     check(state["up_to_date"], "start: the view shows the filter's output for its lens")
 
@@ -227,16 +147,10 @@ try:
 except Exception as error:  # a broken GUI or probe is a failure, not a crash of the driver
     check(False, "driver: %s" % error)
 finally:
-    gui.terminate()
-    try:
-        gui.wait(timeout=20)
-    except subprocess.TimeoutExpired:
-        gui.kill()
-    log.close()
+    session.close()
 
 if failures:
     print("--- ParaView's output:")
-    with open(os.path.join(work, "paraview.log")) as handle:
-        print(handle.read()[-4000:])
+    print(session.tail_of_log())
 print("TestFisheyeRealInput: %d failure(s)" % len(failures))
 sys.exit(1 if failures else 0)

@@ -4,7 +4,7 @@
 
 - the representation, widget and widget-representation proxies exist with their VTK classes;
 - FisheyeSliceFilter's "Lens" group asks for the InteractiveFisheyeLens panel widget with the
-  functions Center, Radius, InnerRadius, LensEnabled and Input;
+  functions Center, Radius, InnerRadius, LensEnabled, Profile, Magnification and Input;
 - linked to the filter as pqInteractivePropertyWidget links it, a change of the widget proxy's
   Center, Radius, InnerRadius or LensEnabled reaches the filter's (unchecked, i.e. pending
   Apply) property, the representation takes it (its Info twin reads it back), and the filter's
@@ -52,8 +52,8 @@ ft.check(lens_group.GetPanelWidget() == "InteractiveFisheyeLens",
          "the Lens group's panel_widget is InteractiveFisheyeLens")
 functions = sorted(lens_group.GetFunction(lens_group.GetProperty(i))
                    for i in range(lens_group.GetNumberOfProperties()))
-ft.check(functions == ["Center", "InnerRadius", "Input", "LensEnabled", "Radius"],
-         "the Lens group's functions: %s" % functions)
+ft.check(functions == ["Center", "InnerRadius", "Input", "LensEnabled", "Magnification", "Profile",
+                      "Radius"], "the Lens group's functions: %s" % functions)
 
 # As pqInteractivePropertyWidget does it.
 widget = pxm.NewProxy("representations", "FisheyeLensWidgetRepresentation")
@@ -75,6 +75,7 @@ vtkSMPropertyHelper(widget, "Center").Set(new_center, 3)
 vtkSMPropertyHelper(widget, "Radius").Set(0, 420.0)
 vtkSMPropertyHelper(widget, "InnerRadius").Set(0, 300.0)
 vtkSMPropertyHelper(widget, "LensEnabled").Set(0, 0)
+vtkSMPropertyHelper(widget, "Magnification").Set(0, 3.125)
 widget.UpdateVTKObjects()
 widget.UpdatePropertyInformation()
 
@@ -96,6 +97,13 @@ ft.check(unchecked("InnerRadius") == [300.0],
          "widget InnerRadius -> filter InnerRadius %s" % unchecked("InnerRadius"))
 ft.check(unchecked("LensEnabled") == [0],
          "widget LensEnabled -> filter LensEnabled %s" % unchecked("LensEnabled"))
+ft.check(unchecked("Magnification") == [3.125],
+         "widget Magnification -> filter Magnification %s" % unchecked("Magnification"))
+# The filter's Profile reaches the widget (its ring and keys follow it).
+filter_proxy.GetProperty("Profile").SetUncheckedElement(0, 2)
+ft.check(vtkSMPropertyHelper(widget, "Profile").GetAsInt() == 2,
+         "filter Profile -> widget Profile %s" % vtkSMPropertyHelper(widget, "Profile").GetAsInt())
+ft.check(info("MagnificationInfo") == [3.125], "MagnificationInfo %s" % info("MagnificationInfo"))
 ft.check(info("CenterInfo", 3) == new_center and info("RadiusInfo") == [420.0] and
          info("InnerRadiusInfo") == [300.0] and info("LensEnabledInfo") == [0],
          "the representation took them (Info twins %s %s %s %s)" %
