@@ -14,6 +14,7 @@ packages=(
   libexpat1-dev libboost-dev libdouble-conversion-dev libx11-dev libgl-dev libxt-dev
   python3-dev python3-mpi4py python3-numpy
   xvfb xauth xdotool
+  python3-pyqt5
   cmake g++ make
 )
 
