@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 
 #if defined(__GNUC__) && defined(__x86_64__)
 #define FISHEYE_GRID_X86_SIMD 1
@@ -389,7 +390,16 @@ void vtkFisheyeDisplacementGrid::InterpolateRow(
 //------------------------------------------------------------------------------
 void vtkFisheyeDisplacementGrid::ComputeSpan(int row, float* positions, int& first, int& last) const
 {
+  this->ComputeSpan(row, positions, first, last, 0, this->NumberOfU);
+}
+
+//------------------------------------------------------------------------------
+void vtkFisheyeDisplacementGrid::ComputeSpan(
+  int row, float* positions, int& first, int& last, int clipFirst, int clipLast) const
+{
   this->Profile->GetRowSpan(row, first, last);
+  first = std::max(first, clipFirst);
+  last = std::max(first, std::min(last, clipLast));
   if (this->Levels.empty())
   {
     this->EvaluateSpan(row, first, last, positions);
@@ -406,22 +416,27 @@ void vtkFisheyeDisplacementGrid::ComputeSpan(int row, float* positions, int& fir
     }
     const int p0 = level->Pixel0[0];
     const int p1 = level->PixelEnd[0];
+    const auto interpolate = [&](int a, int b)
+    { this->InterpolateRow(*level, row, std::max(a, first), std::min(b, last), positions); };
     if (covered1 <= covered0)
     {
-      this->InterpolateRow(*level, row, p0, p1, positions);
+      interpolate(p0, p1);
     }
     else
     {
-      this->InterpolateRow(*level, row, p0, std::max(p0, covered0), positions);
-      this->InterpolateRow(*level, row, std::min(p1, covered1), p1, positions);
+      interpolate(p0, std::max(p0, covered0));
+      interpolate(std::min(p1, covered1), p1);
     }
     covered0 = covered1 <= covered0 ? p0 : std::min(covered0, p0);
     covered1 = std::max(covered1, p1);
   }
   for (const ExactPixel& e : this->Exact[row])
   {
-    positions[2 * e.Column] = e.Position[0];
-    positions[2 * e.Column + 1] = e.Position[1];
+    if (e.Column >= first && e.Column < last)
+    {
+      positions[2 * e.Column] = e.Position[0];
+      positions[2 * e.Column + 1] = e.Position[1];
+    }
   }
 }
 
@@ -466,6 +481,63 @@ void vtkFisheyeDisplacementGrid::EvaluateSpan(int row, int first, int last, floa
       positions[2 * (i0 + k) + 1] = static_cast<float>(frame.VToIndex(pv[k]) - local[2]);
     }
   }
+}
+
+//------------------------------------------------------------------------------
+bool vtkFisheyeDisplacementGrid::GetSourceExtent(
+  const int region[4], int source[4], int threads) const
+{
+  const int u0 = std::max(0, region[0]);
+  const int u1 = std::min(this->NumberOfU, region[1] + 1);
+  const int v0 = std::max(0, region[2]);
+  const int v1 = std::min(this->NumberOfV, region[3] + 1);
+  if (u1 <= u0 || v1 <= v0)
+  {
+    return false;
+  }
+  const float hiU = static_cast<float>(this->NumberOfU - 1);
+  const float hiV = static_cast<float>(this->NumberOfV - 1);
+  float lo[2] = { hiU + 1.0f, hiV + 1.0f };
+  float hi[2] = { -1.0f, -1.0f };
+  std::mutex mutex;
+  vtkFisheyeParallel::For(v0, v1, threads, std::max(1, 8192 / (u1 - u0)),
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      std::vector<float> positions(2 * static_cast<size_t>(this->NumberOfU));
+      float blockLo[2] = { lo[0], lo[1] };
+      float blockHi[2] = { hi[0], hi[1] };
+      for (vtkIdType row = begin; row < end; ++row)
+      {
+        int first, last;
+        this->ComputeSpan(static_cast<int>(row), positions.data(), first, last, u0, u1);
+        for (int i = first; i < last; ++i)
+        {
+          // Clamped as the resampler clamps.
+          const float x = positions[2 * i] > 0.0f ? std::min(positions[2 * i], hiU) : 0.0f;
+          const float y = positions[2 * i + 1] > 0.0f ? std::min(positions[2 * i + 1], hiV) : 0.0f;
+          blockLo[0] = std::min(blockLo[0], x);
+          blockLo[1] = std::min(blockLo[1], y);
+          blockHi[0] = std::max(blockHi[0], x);
+          blockHi[1] = std::max(blockHi[1], y);
+        }
+      }
+      const std::lock_guard<std::mutex> lock(mutex);
+      lo[0] = std::min(lo[0], blockLo[0]);
+      lo[1] = std::min(lo[1], blockLo[1]);
+      hi[0] = std::max(hi[0], blockHi[0]);
+      hi[1] = std::max(hi[1], blockHi[1]);
+    });
+  if (hi[0] < lo[0])
+  {
+    return false;
+  }
+  const int n[2] = { this->NumberOfU, this->NumberOfV };
+  for (int a = 0; a < 2; ++a)
+  {
+    source[2 * a] = std::max(0, static_cast<int>(std::floor(lo[a])) - 1);
+    source[2 * a + 1] = std::min(n[a] - 1, static_cast<int>(std::floor(hi[a])) + 2);
+  }
+  return true;
 }
 
 //------------------------------------------------------------------------------

@@ -53,10 +53,26 @@ public:
   void ComputeSpan(int row, float* positions, int& first, int& last) const;
 
   /**
+   * The same within the columns [clipFirst, clipLast) only (an output piece): first and last
+   * are clipped to them.
+   */
+  void ComputeSpan(
+    int row, float* positions, int& first, int& last, int clipFirst, int clipLast) const;
+
+  /**
    * Positions of every pixel of row `row`: ComputeSpan(), and the pixels' own positions (the
    * identity) outside the span.
    */
   void ComputeRow(int row, float* positions) const;
+
+  /**
+   * The input pixels the region [region[0], region[1]] x [region[2], region[3]] (slice-local
+   * indices, inclusive) samples where the lens moves it, with every interpolation's support
+   * (cubic: one sample before, two after), clamped to the slice: source (u0, u1, v0, v1),
+   * inclusive. False (source untouched) when the lens moves no pixel of the region. Computed
+   * on up to `threads` threads.
+   */
+  bool GetSourceExtent(const int region[4], int source[4], int threads) const;
 
   /** Number of mapping evaluations of the last Build() (grid nodes and exact pixels). */
   long long GetNumberOfNodes() const;

@@ -5,6 +5,8 @@
 #include "vtkDataArray.h"
 #include "vtkDataSetAttributes.h"
 #include "vtkDoubleArray.h"
+#include "vtkExecutive.h"
+#include "vtkExtentTranslator.h"
 #include "vtkFieldData.h"
 #include "vtkFisheyeArrayRange.h"
 #include "vtkFisheyeDisplacementGrid.h"
@@ -14,6 +16,8 @@
 #include "vtkFisheyeSliceResampler.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
+#include "vtkInformationExecutivePortKey.h"
+#include "vtkInformationIntegerRequestKey.h"
 #include "vtkInformationVector.h"
 #include "vtkMatrix3x3.h"
 #include "vtkNew.h"
@@ -93,32 +97,79 @@ vtkFisheyeSliceResampler::Slice MakeSlice(const int e[6], const vtkFisheyeSliceF
   s.NumberOfV = e[2 * frame.GetVAxis() + 1] - e[2 * frame.GetVAxis()] + 1;
   return s;
 }
-// Copies slice n (index along normal axis na) of extent e from one array to another of the
-// same kind and size, as runs of consecutive tuples.
-void CopySlice(vtkDataArray* from, vtkDataArray* to, const int e[6], int na, int n)
+// Copies the region r (an extent inside both) from one array on extent fe to another of the same
+// kind on extent te, as runs of consecutive tuples (whole x rows, whole slabs or one run where
+// the extents allow).
+void CopyRegion(
+  vtkDataArray* from, const int fe[6], vtkDataArray* to, const int te[6], const int r[6])
 {
-  vtkIdType strides[3];
-  AxisStrides(e, strides);
-  const int a1 = na == 0 ? 1 : 0; // the in-plane axes, a1 faster than a2
-  const int a2 = na == 2 ? 1 : 2;
-  const vtkIdType base = static_cast<vtkIdType>(n - e[2 * na]) * strides[na];
-  const int n1 = e[2 * a1 + 1] - e[2 * a1] + 1;
-  const int n2 = e[2 * a2 + 1] - e[2 * a2] + 1;
-  if (na == 2)
+  vtkIdType fs[3], ts[3];
+  AxisStrides(fe, fs);
+  AxisStrides(te, ts);
+  const auto tuple = [](const int e[6], const vtkIdType st[3], int x, int y, int z)
+  { return (x - e[0]) * st[0] + (y - e[2]) * st[1] + (z - e[4]) * st[2]; };
+  const bool fullX = r[0] == fe[0] && r[1] == fe[1] && r[0] == te[0] && r[1] == te[1];
+  const bool fullY = fullX && r[2] == fe[2] && r[3] == fe[3] && r[2] == te[2] && r[3] == te[3];
+  const vtkIdType row = r[1] - r[0] + 1;
+  for (int z = r[4]; z <= r[5]; ++z)
   {
-    to->InsertTuples(base, strides[2], base, from); // an XY slice is one run
-    return;
-  }
-  // Runs along x (XZ slices) or single tuples (YZ slices).
-  const vtkIdType run = na == 0 ? 1 : n1;
-  for (int j2 = 0; j2 < n2; ++j2)
-  {
-    for (int j1 = 0; j1 < (na == 0 ? n1 : 1); ++j1)
+    if (fullY)
     {
-      const vtkIdType start = base + j2 * strides[a2] + j1 * strides[a1];
-      to->InsertTuples(start, run, start, from);
+      // Whole slabs: consecutive z slabs are one run too.
+      const int z1 = r[5];
+      to->InsertTuples(
+        tuple(te, ts, r[0], r[2], z), (z1 - z + 1) * ts[2], tuple(fe, fs, r[0], r[2], z), from);
+      break;
+    }
+    if (fullX)
+    {
+      // Whole rows: the rows of one z are one run.
+      to->InsertTuples(
+        tuple(te, ts, r[0], r[2], z), (r[3] - r[2] + 1) * row, tuple(fe, fs, r[0], r[2], z), from);
+      continue;
+    }
+    for (int y = r[2]; y <= r[3]; ++y)
+    {
+      to->InsertTuples(tuple(te, ts, r[0], y, z), row, tuple(fe, fs, r[0], y, z), from);
     }
   }
+}
+
+// The extent e with axis `axis` restricted to [n, n].
+void SliceOf(const int e[6], int axis, int n, int slice[6])
+{
+  std::copy(e, e + 6, slice);
+  slice[2 * axis] = slice[2 * axis + 1] = n;
+}
+
+// Whether extent a holds extent b.
+bool Holds(const int a[6], const int b[6])
+{
+  return a[0] <= b[0] && b[1] <= a[1] && a[2] <= b[2] && b[3] <= a[3] && a[4] <= b[4] &&
+    b[5] <= a[5];
+}
+
+// Whether the producer of an input can produce sub-extents (CAN_PRODUCE_SUB_EXTENT), looking
+// through the pass-through filter ParaView puts behind every source (vtkPVPostFilter, which does
+// not forward the flag).
+bool CanProduceSubExtents(vtkInformation* info)
+{
+  for (int depth = 0; info && depth < 8; ++depth)
+  {
+    if (info->Has(vtkAlgorithm::CAN_PRODUCE_SUB_EXTENT()))
+    {
+      return info->Get(vtkAlgorithm::CAN_PRODUCE_SUB_EXTENT()) != 0;
+    }
+    vtkExecutive* producer = vtkExecutive::PRODUCER()->GetExecutive(info);
+    vtkAlgorithm* algorithm = producer ? producer->GetAlgorithm() : nullptr;
+    if (!algorithm || !algorithm->IsA("vtkPVPostFilter") ||
+      algorithm->GetNumberOfInputPorts() < 1 || algorithm->GetNumberOfInputConnections(0) < 1)
+    {
+      return false;
+    }
+    info = algorithm->GetInputInformation(0, 0);
+  }
+  return false;
 }
 
 // The unwarped output: shallow when the input holds exactly the output's extent, else cropped.
@@ -146,7 +197,8 @@ struct vtkFisheyeSliceFilter::SliceInVolumeState
     vtkMTimeType OutputTime;
   };
   std::vector<Entry> Entries;
-  int Extent[6];
+  int Extent[6];    // the input's
+  int OutExtent[6]; // the output's
   int Orientation;
   int WarpedSlice;
 
@@ -319,19 +371,42 @@ int vtkFisheyeSliceFilter::RequestInformation(
     r * vtkFisheyeLensConstants::DefaultInnerRadiusRatio;
 
   int outWhole[6];
+  this->OutputWholeExtent(whole, outWhole);
+  outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), outWhole, 6);
+  // The output can be produced piece by piece (MPI ranks, streaming): each piece is computed
+  // from the whole slice's lens and asks upstream only for what it samples.
+  outInfo->Set(vtkAlgorithm::CAN_PRODUCE_SUB_EXTENT(), 1);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkFisheyeSliceFilter::OutputWholeExtent(const int whole[6], int outWhole[6])
+{
   std::copy(whole, whole + 6, outWhole);
   if (this->OutputMode == OUTPUT_SLICE && !IsEmptyExtent(whole))
   {
-    const int n = this->ClampedSliceIndex(whole, true);
-    outWhole[2 * frame.GetNormalAxis()] = outWhole[2 * frame.GetNormalAxis() + 1] = n;
+    int uAxis, vAxis, nAxis;
+    vtkFisheyeSliceFrame::GetAxes(this->SliceOrientation, uAxis, vAxis, nAxis);
+    outWhole[2 * nAxis] = outWhole[2 * nAxis + 1] = this->ClampedSliceIndex(whole, false);
   }
-  else if (this->OutputMode == OUTPUT_SLICE_IN_VOLUME && !IsEmptyExtent(whole))
-  {
-    this->ClampedSliceIndex(whole, true);
-  }
-  outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), outWhole, 6);
-  return 1;
 }
+
+// The lens of one whole slice frame and the lens properties: whether it applies (else why
+// not), its profile and the grid that serves it. Made once per lens change and shared by
+// RequestUpdateExtent, RequestData and the probe.
+struct vtkFisheyeSliceFilter::LensPlan
+{
+  vtkFisheyeSliceFrame Frame; // of the whole extent
+  vtkFisheyeLensProfile::Lens Lens;
+  double Center[3] = { 0.0, 0.0, 0.0 }; // the property (its normal component is checked too)
+  int ProfileType = PROFILE_THESIS_TPS;
+  bool Enabled = true;
+  bool Warp = false;  // the lens applies
+  bool Error = false; // Why is an error (else a warning)
+  std::string Why;    // empty when the lens applies or is off
+  std::unique_ptr<vtkFisheyeLensProfile> Profile;
+  vtkFisheyeDisplacementGrid Grid;
+};
 
 //------------------------------------------------------------------------------
 int vtkFisheyeSliceFilter::RequestUpdateExtent(
@@ -347,34 +422,206 @@ int vtkFisheyeSliceFilter::RequestUpdateExtent(
     inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), whole, 6);
     return 1;
   }
-  int uAxis, vAxis, nAxis;
-  vtkFisheyeSliceFrame::GetAxes(this->SliceOrientation, uAxis, vAxis, nAxis);
-
-  // The lens needs the whole slice in-plane; along the normal only what is asked for. Ask for
-  // less than the whole extent only from producers that say they can deliver sub-extents:
-  // some readers (vtkMetaImageReader among them) read the whole file whatever is asked for.
+  // Ask upstream for exactly what this output piece needs, as one piece: the input must not be
+  // split again by piece number (a producer that handles pieces, e.g. ParaView's XML image
+  // reader, would read only *its* piece of the request). Only producers that say they can
+  // produce sub-extents are asked for less than the whole extent: vtkMetaImageReader, which
+  // does not, reads the whole file into a buffer of the requested size (a heap overflow), and
+  // the filter takes its piece out of the whole instead.
   int requested[6];
   std::copy(whole, whole + 6, requested);
-  const bool canStream = inInfo->Has(vtkAlgorithm::CAN_PRODUCE_SUB_EXTENT()) &&
-    inInfo->Get(vtkAlgorithm::CAN_PRODUCE_SUB_EXTENT()) != 0;
-  if (canStream && this->OutputMode == OUTPUT_SLICE)
+  int piece[6];
+  if (CanProduceSubExtents(inInfo) && this->GetOutputPiece(outInfo, whole, piece))
   {
-    requested[2 * nAxis] = requested[2 * nAxis + 1] = this->ClampedSliceIndex(whole, false);
+    this->RequestedInputExtent(inInfo, whole, piece, requested);
   }
-  else if (canStream && this->OutputMode == OUTPUT_VOLUME &&
-    outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT()))
-  {
-    int outUpdate[6];
-    outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), outUpdate);
-    requested[2 * nAxis] = std::max(whole[2 * nAxis], outUpdate[2 * nAxis]);
-    requested[2 * nAxis + 1] = std::min(whole[2 * nAxis + 1], outUpdate[2 * nAxis + 1]);
-    if (requested[2 * nAxis + 1] < requested[2 * nAxis])
-    {
-      requested[2 * nAxis + 1] = requested[2 * nAxis];
-    }
-  }
+  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), 0);
+  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), 1);
+  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
   inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), requested, 6);
   return 1;
+}
+
+//------------------------------------------------------------------------------
+bool vtkFisheyeSliceFilter::GetOutputPiece(
+  vtkInformation* outInfo, const int whole[6], int piece[6])
+{
+  // The output's update extent, split into this piece as vtkStreamingDemandDrivenPipeline will
+  // split it before RequestData (CAN_PRODUCE_SUB_EXTENT): the same extent translator call.
+  int outWhole[6];
+  this->OutputWholeExtent(whole, outWhole);
+  int update[6];
+  std::copy(outWhole, outWhole + 6, update);
+  if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT()))
+  {
+    outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), update);
+  }
+  const int pieces = outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES())
+    ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES())
+    : 1;
+  if (pieces > 1)
+  {
+    const int number = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER());
+    const int ghosts =
+      outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS());
+    const int split = outInfo->Has(vtkExtentTranslator::UPDATE_SPLIT_MODE())
+      ? outInfo->Get(vtkExtentTranslator::UPDATE_SPLIT_MODE())
+      : vtkExtentTranslator::BLOCK_MODE;
+    vtkNew<vtkExtentTranslator> translator;
+    int all[6];
+    std::copy(update, update + 6, all);
+    translator->PieceToExtentThreadSafe(number, pieces, ghosts, all, update, split, 0);
+  }
+  // Clipped to the output's whole extent.
+  for (int a = 0; a < 3; ++a)
+  {
+    piece[2 * a] = std::max(update[2 * a], outWhole[2 * a]);
+    piece[2 * a + 1] = std::min(update[2 * a + 1], outWhole[2 * a + 1]);
+  }
+  return !IsEmptyExtent(piece);
+}
+
+//------------------------------------------------------------------------------
+void vtkFisheyeSliceFilter::RequestedInputExtent(
+  vtkInformation* inInfo, const int whole[6], const int piece[6], int requested[6])
+{
+  // Along the normal: the piece's slices (Slice mode: the one slice). In the plane: the piece
+  // itself (the pixels the lens leaves alone are copies) and, where the piece holds warped
+  // slices, the input pixels its warped pixels sample, with the interpolation's support.
+  std::copy(piece, piece + 6, requested);
+  double origin[3] = { 0.0, 0.0, 0.0 };
+  double spacing[3] = { 1.0, 1.0, 1.0 };
+  if (inInfo->Has(vtkDataObject::ORIGIN()))
+  {
+    inInfo->Get(vtkDataObject::ORIGIN(), origin);
+  }
+  if (inInfo->Has(vtkDataObject::SPACING()))
+  {
+    inInfo->Get(vtkDataObject::SPACING(), spacing);
+  }
+  const vtkFisheyeSliceFrame frame(this->SliceOrientation, whole, origin, spacing);
+  const int uAxis = frame.GetUAxis();
+  const int vAxis = frame.GetVAxis();
+  const int nAxis = frame.GetNormalAxis();
+  const int n = this->ClampedSliceIndex(whole, false);
+  const bool warped = this->OutputMode != OUTPUT_SLICE_IN_VOLUME ||
+    (piece[2 * nAxis] <= n && n <= piece[2 * nAxis + 1]);
+  const std::shared_ptr<LensPlan> plan = warped ? this->PlanLens(frame) : nullptr;
+  if (!plan || !plan->Warp)
+  {
+    return;
+  }
+  // The piece in slice-local indices, then the source's.
+  const int* local = frame.GetLocalExtent();
+  const int region[4] = { piece[2 * uAxis] - local[0], piece[2 * uAxis + 1] - local[0],
+    piece[2 * vAxis] - local[2], piece[2 * vAxis + 1] - local[2] };
+  int source[4];
+  if (plan->Grid.GetSourceExtent(region, source, this->NumberOfThreads))
+  {
+    requested[2 * uAxis] = std::min(requested[2 * uAxis], local[0] + source[0]);
+    requested[2 * uAxis + 1] = std::max(requested[2 * uAxis + 1], local[0] + source[1]);
+    requested[2 * vAxis] = std::min(requested[2 * vAxis], local[2] + source[2]);
+    requested[2 * vAxis + 1] = std::max(requested[2 * vAxis + 1], local[2] + source[3]);
+  }
+}
+
+//------------------------------------------------------------------------------
+std::shared_ptr<vtkFisheyeSliceFilter::LensPlan> vtkFisheyeSliceFilter::PlanLens(
+  const vtkFisheyeSliceFrame& frame)
+{
+  // Effective lens parameters: explicit values, or the input's defaults.
+  vtkFisheyeLensProfile::Lens lens;
+  frame.GetCenter(lens.CenterU, lens.CenterV);
+  if (this->CenterSet)
+  {
+    frame.WorldToSlice(this->Center, lens.CenterU, lens.CenterV);
+  }
+  lens.Radius = this->RadiusSet ? this->Radius : DefaultRadius(frame);
+  lens.InnerRadius = this->InnerRadiusSet
+    ? this->InnerRadius
+    : lens.Radius * vtkFisheyeLensConstants::DefaultInnerRadiusRatio;
+  lens.Magnification = this->Magnification;
+
+  const auto same = [](double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); };
+  const LensPlan* last = this->Plan.get();
+  if (last && last->Frame == frame && last->ProfileType == this->Profile &&
+    last->Enabled == (this->LensEnabled != 0) && same(last->Lens.CenterU, lens.CenterU) &&
+    same(last->Lens.CenterV, lens.CenterV) && same(last->Lens.Radius, lens.Radius) &&
+    same(last->Lens.InnerRadius, lens.InnerRadius) &&
+    same(last->Lens.Magnification, lens.Magnification) && same(last->Center[0], this->Center[0]) &&
+    same(last->Center[1], this->Center[1]) && same(last->Center[2], this->Center[2]))
+  {
+    return this->Plan;
+  }
+
+  auto plan = std::make_shared<LensPlan>();
+  plan->Frame = frame;
+  plan->Lens = lens;
+  plan->ProfileType = this->Profile;
+  plan->Enabled = this->LensEnabled != 0;
+  std::copy(this->Center, this->Center + 3, plan->Center);
+  this->Plan = plan;
+  if (!plan->Enabled)
+  {
+    return plan;
+  }
+
+  // Decide whether the lens can be applied; say why not, naming the property.
+  const char* orientation = vtkFisheyeSliceFrame::GetOrientationName(this->SliceOrientation);
+  const int* e = frame.GetLocalExtent();
+  std::ostringstream why;
+  bool error = true;
+  double bounds[4];
+  frame.GetBounds(bounds);
+  if (!frame.IsTwoDimensional())
+  {
+    why << "SliceOrientation " << orientation << " needs more than one sample along both "
+        << "in-plane axes, but the input's " << orientation << " slices are " << e[1] - e[0] + 1
+        << " x " << e[3] - e[2] + 1 << " samples; choose the orientation the image lies in.";
+  }
+  else if (!std::isfinite(this->Center[0]) || !std::isfinite(this->Center[1]) ||
+    !std::isfinite(this->Center[2]))
+  {
+    why << "Center (" << this->Center[0] << ", " << this->Center[1] << ", " << this->Center[2]
+        << ") must be finite.";
+  }
+  else if (!std::isfinite(lens.Radius) || lens.Radius <= 0.0)
+  {
+    why << "Radius (" << lens.Radius << ") must be a finite number > 0.";
+  }
+  else
+  {
+    plan->Profile = vtkFisheyeLensProfile::New(this->Profile);
+    std::string profileWhy;
+    if (!plan->Profile)
+    {
+      why << "Profile " << this->Profile << " is unknown.";
+    }
+    else if (!plan->Profile->SetLens(frame, lens, profileWhy))
+    {
+      why << profileWhy;
+    }
+    else if (DistanceToRectangle(lens.CenterU, lens.CenterV, bounds) >= lens.Radius)
+    {
+      error = false;
+      why << "Center (" << this->Center[0] << ", " << this->Center[1] << ", " << this->Center[2]
+          << ") puts the whole lens (Radius " << lens.Radius << ") off the " << orientation
+          << " slice [" << bounds[0] << ", " << bounds[1] << "] x [" << bounds[2] << ", "
+          << bounds[3] << "].";
+    }
+  }
+  plan->Why = why.str();
+  plan->Error = error;
+  plan->Warp = plan->Why.empty();
+  if (plan->Warp)
+  {
+    plan->Grid.Build(*plan->Profile, this->NumberOfThreads);
+  }
+  else
+  {
+    plan->Profile.reset();
+  }
+  return plan;
 }
 
 // Everything one update works with, passed between the steps of RequestData.
@@ -382,16 +629,17 @@ struct vtkFisheyeSliceFilter::UpdateState
 {
   vtkImageData* Input = nullptr;
   vtkImageData* Output = nullptr;
-  int Extent[6];    // the input's
-  int OutExtent[6]; // the slice, or the input's extent
+  int Whole[6];     // the input's whole extent: the lens' frame
+  int Extent[6];    // the input's data (what upstream delivered: the request or more)
+  int OutExtent[6]; // this output piece (the slice, the volume, or a piece of either)
   vtkFisheyeSliceFrame Frame;
   int SliceIndex = 0;
   bool SliceInVolumeMode = false;
+  bool Reporting = true;  // piece 0 (or the only piece) says what is wrong, once for all ranks
   int FirstSlice = 0;     // the slices to warp: [FirstSlice, FirstSlice + NumberOfSlices)
   int NumberOfSlices = 0; //
 
-  std::unique_ptr<vtkFisheyeLensProfile> Profile;
-  vtkFisheyeDisplacementGrid Grid;
+  std::shared_ptr<LensPlan> Plan;
 
   // Arrays to reuse: the filter's own from its last updates (the first NumberOfCurrent are
   // the last update's). Taken ones are set to null.
@@ -411,8 +659,8 @@ struct vtkFisheyeSliceFilter::UpdateState
 struct vtkFisheyeSliceFilter::LastLens
 {
   vtkSmartPointer<vtkImageData> Input;
+  std::shared_ptr<LensPlan> Plan; // Plan->Warp false: unwarped
   vtkFisheyeSliceFrame Frame;
-  std::unique_ptr<vtkFisheyeLensProfile> Profile; // null: unwarped
   double NormalCoordinate = 0.0;
   int SliceIndex = 0;
 };
@@ -508,24 +756,68 @@ int vtkFisheyeSliceFilter::RequestData(
   this->OutputArrays->Spare.clear();
   u.Output->Initialize();
 
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  u.Reporting = !outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()) ||
+    outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()) <= 0;
   u.Input->GetExtent(u.Extent);
-  if (IsEmptyExtent(u.Extent) || u.Input->GetNumberOfPoints() == 0)
+  std::copy(u.Extent, u.Extent + 6, u.Whole);
+  if (inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
   {
-    vtkWarningMacro("Input image is empty; the output is empty.");
+    inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), u.Whole);
+  }
+  if (IsEmptyExtent(u.Whole) || IsEmptyExtent(u.Extent) || u.Input->GetNumberOfPoints() == 0)
+  {
+    if (u.Reporting)
+    {
+      vtkWarningMacro("Input image is empty; the output is empty.");
+    }
     return 1;
   }
+  // The lens lives in the frame of the whole slice, whatever piece this is.
   u.Frame = vtkFisheyeSliceFrame(
-    this->SliceOrientation, u.Extent, u.Input->GetOrigin(), u.Input->GetSpacing());
+    this->SliceOrientation, u.Whole, u.Input->GetOrigin(), u.Input->GetSpacing());
   const int nAxis = u.Frame.GetNormalAxis();
-  u.SliceIndex = this->ClampedSliceIndex(u.Extent, false);
-  std::copy(u.Extent, u.Extent + 6, u.OutExtent);
-  if (this->OutputMode == OUTPUT_SLICE)
+  u.SliceIndex = this->ClampedSliceIndex(u.Whole, u.Reporting);
+
+  // This output piece: the update extent (already this piece's), within the output's whole.
+  int outWhole[6];
+  this->OutputWholeExtent(u.Whole, outWhole);
+  std::copy(outWhole, outWhole + 6, u.OutExtent);
+  if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT()))
   {
-    u.OutExtent[2 * nAxis] = u.OutExtent[2 * nAxis + 1] = u.SliceIndex;
+    int update[6];
+    outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), update);
+    for (int a = 0; a < 3; ++a)
+    {
+      u.OutExtent[2 * a] = std::max(update[2 * a], outWhole[2 * a]);
+      u.OutExtent[2 * a + 1] = std::min(update[2 * a + 1], outWhole[2 * a + 1]);
+    }
+  }
+  if (IsEmptyExtent(u.OutExtent))
+  {
+    return 1; // no piece for this process (more pieces than samples)
+  }
+  if (!Holds(u.Extent, u.OutExtent))
+  {
+    vtkErrorMacro("The input's extent ["
+      << u.Extent[0] << ", " << u.Extent[1] << ", " << u.Extent[2] << ", " << u.Extent[3] << ", "
+      << u.Extent[4] << ", " << u.Extent[5] << "] does not hold the requested output piece.");
+    return 0;
   }
   u.SliceInVolumeMode = this->OutputMode == OUTPUT_SLICE_IN_VOLUME;
-  u.FirstSlice = u.SliceInVolumeMode ? u.SliceIndex : u.OutExtent[2 * nAxis];
-  u.NumberOfSlices = u.SliceInVolumeMode ? 1 : u.OutExtent[2 * nAxis + 1] - u.FirstSlice + 1;
+  if (u.SliceInVolumeMode)
+  {
+    u.FirstSlice = u.SliceIndex;
+    u.NumberOfSlices =
+      (u.OutExtent[2 * nAxis] <= u.SliceIndex && u.SliceIndex <= u.OutExtent[2 * nAxis + 1]) ? 1
+                                                                                             : 0;
+  }
+  else
+  {
+    u.FirstSlice = u.OutExtent[2 * nAxis];
+    u.NumberOfSlices = u.OutExtent[2 * nAxis + 1] - u.FirstSlice + 1;
+  }
 
   this->Last.reset(new LastLens);
   this->Last->Input = u.Input;
@@ -533,7 +825,9 @@ int vtkFisheyeSliceFilter::RequestData(
   this->Last->SliceIndex = u.SliceIndex;
   this->Last->NormalCoordinate = u.Frame.SliceIndexToNormalCoordinate(u.SliceIndex);
 
-  if (!this->DecideLens(u))
+  const bool warp = this->DecideLens(u);
+  this->Last->Plan = u.Plan;
+  if (!warp)
   {
     PassThrough(u.Input, u.OutExtent, u.Output);
     if (this->SourceCoordinates)
@@ -553,7 +847,6 @@ int vtkFisheyeSliceFilter::RequestData(
     }
     return 1;
   }
-  u.Grid.Build(*u.Profile, this->NumberOfThreads);
 
   u.Output->SetExtent(u.OutExtent);
   u.Output->SetOrigin(u.Input->GetOrigin());
@@ -571,102 +864,42 @@ int vtkFisheyeSliceFilter::RequestData(
   }
   this->AddSourceCoordinates(u);
   this->FinishOutput(u);
-  this->Last->Profile = std::move(u.Profile);
   return 1;
 }
 
 //------------------------------------------------------------------------------
 bool vtkFisheyeSliceFilter::DecideLens(UpdateState& u)
 {
-  const vtkFisheyeSliceFrame& frame = u.Frame;
-  const int* ext = u.Extent;
-  const char* orientation = vtkFisheyeSliceFrame::GetOrientationName(this->SliceOrientation);
-
-  // Effective lens parameters: explicit values, or the input's defaults.
-  vtkFisheyeLensProfile::Lens lens;
-  frame.GetCenter(lens.CenterU, lens.CenterV);
-  if (this->CenterSet)
-  {
-    frame.WorldToSlice(this->Center, lens.CenterU, lens.CenterV);
-  }
-  lens.Radius = this->RadiusSet ? this->Radius : DefaultRadius(frame);
-  lens.InnerRadius = this->InnerRadiusSet
-    ? this->InnerRadius
-    : lens.Radius * vtkFisheyeLensConstants::DefaultInnerRadiusRatio;
-  lens.Magnification = this->Magnification;
-  if (!this->LensEnabled)
+  u.Plan = this->PlanLens(u.Frame);
+  const LensPlan& plan = *u.Plan;
+  if (!plan.Enabled)
   {
     return false;
   }
-
-  // Say why the lens cannot be applied, naming the property.
-  std::ostringstream why;
-  bool error = true;
-  double bounds[4];
-  frame.GetBounds(bounds);
-  if (!frame.IsTwoDimensional())
+  if (!plan.Warp)
   {
-    why << "SliceOrientation " << orientation << " needs more than one sample along both "
-        << "in-plane axes, but the input's extent is [" << ext[0] << ", " << ext[1] << ", "
-        << ext[2] << ", " << ext[3] << ", " << ext[4] << ", " << ext[5]
-        << "]; choose the orientation the image lies in.";
-  }
-  else if (!std::isfinite(this->Center[0]) || !std::isfinite(this->Center[1]) ||
-    !std::isfinite(this->Center[2]))
-  {
-    why << "Center (" << this->Center[0] << ", " << this->Center[1] << ", " << this->Center[2]
-        << ") must be finite.";
-  }
-  else if (!std::isfinite(lens.Radius) || lens.Radius <= 0.0)
-  {
-    why << "Radius (" << lens.Radius << ") must be a finite number > 0.";
-  }
-  else
-  {
-    u.Profile = vtkFisheyeLensProfile::New(this->Profile);
-    std::string profileWhy;
-    if (!u.Profile)
+    if (u.Reporting && plan.Error)
     {
-      why << "Profile " << this->Profile << " is unknown.";
+      vtkErrorMacro(<< plan.Why << " The slice is passed through without the lens.");
     }
-    else if (!u.Profile->SetLens(frame, lens, profileWhy))
+    else if (u.Reporting)
     {
-      why << profileWhy;
+      vtkWarningMacro(<< plan.Why << " The slice is passed through without the lens.");
     }
-    else if (DistanceToRectangle(lens.CenterU, lens.CenterV, bounds) >= lens.Radius)
-    {
-      error = false;
-      why << "Center (" << this->Center[0] << ", " << this->Center[1] << ", " << this->Center[2]
-          << ") puts the whole lens (Radius " << lens.Radius << ") off the " << orientation
-          << " slice [" << bounds[0] << ", " << bounds[1] << "] x [" << bounds[2] << ", "
-          << bounds[3] << "].";
-    }
+    return false;
   }
-  if (why.str().empty())
+  if (u.Reporting && !this->WarnedCellData && u.Input->GetCellData()->GetNumberOfArrays() > 0)
   {
-    if (!this->WarnedCellData && u.Input->GetCellData()->GetNumberOfArrays() > 0)
-    {
-      vtkWarningMacro("The lens warps point data only; cell data is not passed to the output.");
-      this->WarnedCellData = true;
-    }
-    if (!this->WarnedDirection && !u.Input->GetDirectionMatrix()->IsIdentity())
-    {
-      vtkWarningMacro("The input has a non-identity direction matrix; the lens works in index-"
-                      "aligned world coordinates (origin + index * spacing).");
-      this->WarnedDirection = true;
-    }
-    return true;
+    vtkWarningMacro("The lens warps point data only; cell data is not passed to the output.");
+    this->WarnedCellData = true;
   }
-  u.Profile.reset();
-  if (error)
+  if (u.Reporting && !this->WarnedDirection && !u.Input->GetDirectionMatrix()->IsIdentity())
   {
-    vtkErrorMacro(<< why.str() << " The slice is passed through without the lens.");
+    vtkWarningMacro("The input has a non-identity direction matrix; the lens works in index-"
+                    "aligned world coordinates (origin + index * spacing).");
+    this->WarnedDirection = true;
   }
-  else
-  {
-    vtkWarningMacro(<< why.str() << " The slice is passed through without the lens.");
-  }
-  return false;
+  return true;
 }
 
 //------------------------------------------------------------------------------
@@ -753,13 +986,14 @@ void vtkFisheyeSliceFilter::PrepareSliceInVolume(UpdateState& u)
   // (same array, unmodified, same extent and orientation) only needs the slice warped last
   // time restored; any other gets a full copy.
   const int nAxis = u.Frame.GetNormalAxis();
-  const vtkIdType outTuples = u.Output->GetNumberOfPoints();
   const SliceInVolumeState* last = u.LastSliceInVolume.get();
   u.SliceInVolume.reset(new SliceInVolumeState);
   std::copy(u.Extent, u.Extent + 6, u.SliceInVolume->Extent);
+  std::copy(u.OutExtent, u.OutExtent + 6, u.SliceInVolume->OutExtent);
   u.SliceInVolume->Orientation = this->SliceOrientation;
   u.SliceInVolume->WarpedSlice = u.SliceIndex;
   const bool sameFrame = last && std::equal(u.Extent, u.Extent + 6, last->Extent) &&
+    std::equal(u.OutExtent, u.OutExtent + 6, last->OutExtent) &&
     last->Orientation == this->SliceOrientation;
   for (size_t a = 0; a < u.InArrays.size(); ++a)
   {
@@ -770,14 +1004,17 @@ void vtkFisheyeSliceFilter::PrepareSliceInVolume(UpdateState& u)
     if (known && known->OutputTime == u.ReusedTimes[a] && known->Input == in &&
       known->InputTime == in->GetMTime())
     {
-      if (last->WarpedSlice != u.SliceIndex)
+      const int w = last->WarpedSlice;
+      if (w != u.SliceIndex && u.OutExtent[2 * nAxis] <= w && w <= u.OutExtent[2 * nAxis + 1])
       {
-        CopySlice(in, out, u.Extent, nAxis, last->WarpedSlice);
+        int slice[6];
+        SliceOf(u.OutExtent, nAxis, w, slice);
+        CopyRegion(in, u.Extent, out, u.OutExtent, slice);
       }
     }
     else
     {
-      out->InsertTuples(0, outTuples, 0, in);
+      CopyRegion(in, u.Extent, out, u.OutExtent, u.OutExtent);
     }
     u.SliceInVolume->Entries.push_back({ in, in->GetMTime(), out, 0 });
   }
@@ -799,10 +1036,29 @@ bool vtkFisheyeSliceFilter::WarpSlices(UpdateState& u)
   std::mutex rangesMutex;
 
   // Per row: the lens' span resampled from the profile's positions, the rest copied as it is
-  // (the identity, bit for bit). Volume mode works in groups of slices so that progress is
-  // reported from this thread.
+  // (the identity, bit for bit). The lens is the whole slice's: rows and columns below are the
+  // whole slice's local indices; this output piece is [pu0, pu1) x [pv0, pv1) of them and the
+  // input's data starts at (iu0, iv0). Volume mode works in groups of slices so that progress
+  // is reported from this thread.
+  const vtkFisheyeDisplacementGrid& grid = u.Plan->Grid;
+  const int uAxis = frame.GetUAxis();
+  const int vAxis = frame.GetVAxis();
+  const int* local = frame.GetLocalExtent();
   const int nu = frame.GetNumberOfU();
   const int nv = frame.GetNumberOfV();
+  const int pu0 = u.OutExtent[2 * uAxis] - local[0];
+  const int pu1 = u.OutExtent[2 * uAxis + 1] - local[0] + 1;
+  const int pv0 = u.OutExtent[2 * vAxis] - local[2];
+  const int pv1 = u.OutExtent[2 * vAxis + 1] - local[2] + 1;
+  const int iu0 = u.Extent[2 * uAxis] - local[0];
+  const int iv0 = u.Extent[2 * vAxis] - local[2];
+  const bool partialInput = iu0 != 0 || iv0 != 0 || u.Extent[2 * uAxis + 1] - local[0] + 1 != nu ||
+    u.Extent[2 * vAxis + 1] - local[2] + 1 != nv;
+  const int outputOrigin[2] = { pu0 - iu0, pv0 - iv0 };
+  const float hiU = static_cast<float>(nu - 1);
+  const float hiV = static_cast<float>(nv - 1);
+  const float shiftU = static_cast<float>(iu0);
+  const float shiftV = static_cast<float>(iv0);
   const int group = u.NumberOfSlices > 1 ? std::max(1, u.NumberOfSlices / 20) : 1;
   std::vector<vtkFisheyeSliceResampler> parallel, sequential;
   std::vector<size_t> parallelArray, sequentialArray; // each job's output array
@@ -820,7 +1076,8 @@ bool vtkFisheyeSliceFilter::WarpSlices(UpdateState& u)
       for (size_t a = 0; a < u.InArrays.size(); ++a)
       {
         vtkFisheyeSliceResampler r;
-        if (!r.Prepare(u.InArrays[a], inSlice, this->Interpolation, u.OutArrays[a], outSlice))
+        if (!r.Prepare(
+              u.InArrays[a], inSlice, this->Interpolation, u.OutArrays[a], outSlice, outputOrigin))
         {
           vtkErrorMacro("Could not resample point array '"
             << (u.InArrays[a]->GetName() ? u.InArrays[a]->GetName() : "") << "'.");
@@ -837,22 +1094,35 @@ bool vtkFisheyeSliceFilter::WarpSlices(UpdateState& u)
       {
         return;
       }
-      const vtkIdType minRows = std::max(1, 8192 / std::max(1, nu));
-      vtkFisheyeParallel::For(0, nv, threads, minRows,
+      const vtkIdType minRows = std::max(1, 8192 / std::max(1, pu1 - pu0));
+      vtkFisheyeParallel::For(pv0, pv1, threads, minRows,
         [&](vtkIdType begin, vtkIdType end)
         {
           std::vector<float> positions(2 * static_cast<size_t>(nu));
           std::vector<vtkFisheyeArrayRange> blockRanges = emptyRanges;
           for (vtkIdType row = begin; row < end; ++row)
           {
-            const int j = static_cast<int>(row);
             int first, last;
-            u.Grid.ComputeSpan(j, positions.data(), first, last);
+            grid.ComputeSpan(static_cast<int>(row), positions.data(), first, last, pu0, pu1);
+            if (partialInput)
+            {
+              // Clamped to the whole slice as the samples would be, then relative to the
+              // input's data (exact in float: integer shifts of values below 2^24).
+              for (int i = first; i < last; ++i)
+              {
+                float& x = positions[2 * i];
+                float& y = positions[2 * i + 1];
+                x = (x > 0.0f ? std::min(x, hiU) : 0.0f) - shiftU;
+                y = (y > 0.0f ? std::min(y, hiV) : 0.0f) - shiftV;
+              }
+            }
+            const float* piecePositions = positions.data() + 2 * pu0;
+            const int j = static_cast<int>(row) - pv0;
             for (size_t job = 0; job < jobs.size(); ++job)
             {
-              jobs[job].CopySpan(j, 0, first);
-              jobs[job].ResampleSpan(j, first, last, positions.data());
-              jobs[job].CopySpan(j, std::max(first, last), nu);
+              jobs[job].CopySpan(j, 0, first - pu0);
+              jobs[job].ResampleSpan(j, first - pu0, last - pu0, piecePositions);
+              jobs[job].CopySpan(j, last - pu0, pu1 - pu0);
               if (!u.SliceInVolumeMode)
               {
                 jobs[job].AddRowToRange(j, blockRanges[jobArray[job]]);
@@ -888,7 +1158,8 @@ void vtkFisheyeSliceFilter::AddSourceCoordinates(UpdateState& u)
   // slice; Slice in Volume: the lens slice, the identity elsewhere). Per row the same positions
   // the samples were taken at.
   const vtkFisheyeSliceFrame& frame = u.Frame;
-  const vtkFisheyeLensProfile& profile = *u.Profile;
+  const vtkFisheyeLensProfile& profile = *u.Plan->Profile;
+  const vtkFisheyeDisplacementGrid& grid = u.Plan->Grid;
   double* points = vtkDoubleArray::SafeDownCast(u.OutArrays[u.NumberOfWarped])->GetPointer(0);
   double* magnifications =
     vtkDoubleArray::SafeDownCast(u.OutArrays[u.NumberOfWarped + 1])->GetPointer(0);
@@ -903,6 +1174,15 @@ void vtkFisheyeSliceFilter::AddSourceCoordinates(UpdateState& u)
   const int nv = frame.GetNumberOfV();
   const double* origin = u.Input->GetOrigin();
   const double* spacing = u.Input->GetSpacing();
+  // The piece [pu0, pu1) x [pv0, pv1) of the whole slice (local indices), and the rows around it
+  // [rv0, rv1) that the differences read.
+  const int pu0 = oe[2 * uAxis] - local[0];
+  const int pu1 = oe[2 * uAxis + 1] - local[0] + 1;
+  const int pv0 = oe[2 * vAxis] - local[2];
+  const int pv1 = oe[2 * vAxis + 1] - local[2] + 1;
+  const int rv0 = std::max(0, pv0 - 1);
+  const int rv1 = std::min(nv, pv1 + 1);
+  const vtkIdType minRows = std::max(1, 8192 / std::max(1, nu));
 
   // Slice in Volume: the identity everywhere first (the lens slice is overwritten below).
   if (u.SliceInVolumeMode)
@@ -912,25 +1192,27 @@ void vtkFisheyeSliceFilter::AddSourceCoordinates(UpdateState& u)
   }
 
   // Without a closed form (the thesis spline) the magnification is 1 / |det J| of the sampled
-  // positions' central differences (one-sided at the slice's edges), in index units: det J is
-  // the same in world units, the spacing scales input and output alike.
-  std::vector<double> sliceMagnification(static_cast<size_t>(nu) * nv);
-  std::vector<float> slicePositions(2 * static_cast<size_t>(nu) * nv);
-  vtkFisheyeParallel::For(0, nv, this->NumberOfThreads, std::max(1, 8192 / std::max(1, nu)),
+  // positions' central differences (one-sided at the whole slice's edges), in index units: det J
+  // is the same in world units, the spacing scales input and output alike.
+  std::vector<double> sliceMagnification(static_cast<size_t>(nu) * (pv1 - pv0));
+  std::vector<float> slicePositions(2 * static_cast<size_t>(nu) * (rv1 - rv0));
+  const auto position = [&](vtkIdType j, int i)
+  { return slicePositions.data() + 2 * ((j - rv0) * nu + i); };
+  vtkFisheyeParallel::For(rv0, rv1, this->NumberOfThreads, minRows,
     [&](vtkIdType begin, vtkIdType end)
     {
       for (vtkIdType j = begin; j < end; ++j)
       {
-        u.Grid.ComputeRow(static_cast<int>(j), slicePositions.data() + 2 * j * nu);
+        grid.ComputeRow(static_cast<int>(j), position(j, 0));
       }
     });
-  vtkFisheyeParallel::For(0, nv, this->NumberOfThreads, std::max(1, 8192 / std::max(1, nu)),
+  vtkFisheyeParallel::For(pv0, pv1, this->NumberOfThreads, minRows,
     [&](vtkIdType begin, vtkIdType end)
     {
       std::vector<double> uu(nu), vv(nu);
       for (vtkIdType j = begin; j < end; ++j)
       {
-        double* m = sliceMagnification.data() + j * nu;
+        double* m = sliceMagnification.data() + (j - pv0) * nu;
         for (int i = 0; i < nu; ++i)
         {
           uu[i] = frame.IndexToU(local[0] + i);
@@ -940,17 +1222,16 @@ void vtkFisheyeSliceFilter::AddSourceCoordinates(UpdateState& u)
         {
           continue;
         }
-        const float* p = slicePositions.data();
         const vtkIdType j0 = j > 0 ? j - 1 : j;
         const vtkIdType j1 = j + 1 < nv ? j + 1 : j;
         for (int i = 0; i < nu; ++i)
         {
           const int i0 = i > 0 ? i - 1 : i;
           const int i1 = i + 1 < nu ? i + 1 : i;
-          const float* a = p + 2 * (j * nu + i0);
-          const float* b = p + 2 * (j * nu + i1);
-          const float* c = p + 2 * (j0 * nu + i);
-          const float* d = p + 2 * (j1 * nu + i);
+          const float* a = position(j, i0);
+          const float* b = position(j, i1);
+          const float* c = position(j0, i);
+          const float* d = position(j1, i);
           const double di = i1 - i0;
           const double dj = static_cast<double>(j1 - j0);
           const double xu = (b[0] - a[0]) / di, yu = (b[1] - a[1]) / di;
@@ -962,26 +1243,27 @@ void vtkFisheyeSliceFilter::AddSourceCoordinates(UpdateState& u)
 
   // The slices: source positions in world coordinates (clamped as the samples are).
   const int first = u.FirstSlice;
-  vtkFisheyeParallel::For(0, static_cast<vtkIdType>(u.NumberOfSlices) * nv, this->NumberOfThreads,
-    std::max(1, 8192 / std::max(1, nu)),
+  const int rows = pv1 - pv0;
+  vtkFisheyeParallel::For(0, static_cast<vtkIdType>(u.NumberOfSlices) * rows, this->NumberOfThreads,
+    minRows,
     [&](vtkIdType begin, vtkIdType end)
     {
       int index[3];
       for (vtkIdType item = begin; item < end; ++item)
       {
-        const int k = first + static_cast<int>(item / nv);
-        const int j = static_cast<int>(item % nv);
+        const int k = first + static_cast<int>(item / rows);
+        const int j = pv0 + static_cast<int>(item % rows);
         const double normal = frame.SliceIndexToNormalCoordinate(k);
         index[nAxis] = k - oe[2 * nAxis];
-        index[vAxis] = j;
-        for (int i = 0; i < nu; ++i)
+        index[vAxis] = j - pv0;
+        for (int i = pu0; i < pu1; ++i)
         {
-          index[uAxis] = i;
+          index[uAxis] = i - pu0;
           const vtkIdType t = index[0] * strides[0] + index[1] * strides[1] + index[2] * strides[2];
-          const float* p = slicePositions.data() + 2 * (static_cast<vtkIdType>(j) * nu + i);
+          const float* p = position(j, i);
           frame.SliceToWorld(frame.IndexToU(local[0] + ClampToSlice(p[0], nu)),
             frame.IndexToV(local[2] + ClampToSlice(p[1], nv)), normal, points + 3 * t);
-          magnifications[t] = sliceMagnification[static_cast<size_t>(j) * nu + i];
+          magnifications[t] = sliceMagnification[static_cast<size_t>(j - pv0) * nu + i];
         }
       }
     });
@@ -1067,17 +1349,19 @@ double* vtkFisheyeSliceFilter::GetProbeResult()
     return r;
   }
   double su = pu, sv = pv, magnification = 1.0;
-  if (last->Profile)
+  const vtkFisheyeLensProfile* profile =
+    last->Plan && last->Plan->Warp ? last->Plan->Profile.get() : nullptr;
+  if (profile)
   {
-    last->Profile->Map(1, &pu, &pv, &su, &sv);
-    if (!last->Profile->GetAreaMagnification(1, &pu, &pv, &magnification))
+    profile->Map(1, &pu, &pv, &su, &sv);
+    if (!profile->GetAreaMagnification(1, &pu, &pv, &magnification))
     {
       // Central differences of the exact mapping, half a pixel either side.
       const double h = 0.5 * frame.GetPixelSize();
       double u4[4] = { pu + h, pu - h, pu, pu };
       double v4[4] = { pv, pv, pv + h, pv - h };
       double mu[4], mv[4];
-      last->Profile->Map(4, u4, v4, mu, mv);
+      profile->Map(4, u4, v4, mu, mv);
       const double xu = (mu[0] - mu[1]) / (2 * h), yu = (mv[0] - mv[1]) / (2 * h);
       const double xv = (mu[2] - mu[3]) / (2 * h), yv = (mv[2] - mv[3]) / (2 * h);
       magnification = 1.0 / std::abs(xu * yv - xv * yu);
@@ -1162,8 +1446,8 @@ void vtkFisheyeSliceFilter::PrintSelf(ostream& os, vtkIndent indent)
   if (this->Last)
   {
     os << indent << "Last: slice " << this->Last->SliceIndex << ", "
-       << (this->Last->Profile
-              ? vtkFisheyeLensConstants::GetProfileName(this->Last->Profile->GetProfile())
+       << (this->Last->Plan && this->Last->Plan->Warp
+              ? vtkFisheyeLensConstants::GetProfileName(this->Last->Plan->ProfileType)
               : "unwarped")
        << " (for the probe)\n";
   }

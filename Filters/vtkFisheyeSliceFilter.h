@@ -64,6 +64,7 @@
 #include <memory> // for std::unique_ptr
 
 class vtkFisheyeLensProfile;
+class vtkFisheyeSliceFrame;
 
 class FISHEYELENSFILTERS_EXPORT vtkFisheyeSliceFilter : public vtkImageAlgorithm
 {
@@ -323,10 +324,22 @@ protected:
   struct OutputArrayPool;
   std::unique_ptr<OutputArrayPool> OutputArrays;
 
-  // The last update's lens (for the probe): its input, profile (null when the slice passed
-  // through unwarped), slice index and normal coordinate.
+  // The lens of the whole slice frame and the lens properties, shared by RequestUpdateExtent,
+  // RequestData and the probe; remade when either changes.
+  struct LensPlan;
+  std::shared_ptr<LensPlan> Plan;
+  std::shared_ptr<LensPlan> PlanLens(const vtkFisheyeSliceFrame& frame);
+
+  // The last update's lens (for the probe): its input, plan, slice index and normal coordinate.
   struct LastLens;
   std::unique_ptr<LastLens> Last;
+
+  // The output's whole extent for an input's whole extent; this piece of the output's update
+  // extent (false when empty); what the piece needs of the input.
+  void OutputWholeExtent(const int whole[6], int outWhole[6]);
+  bool GetOutputPiece(vtkInformation* outInfo, const int whole[6], int piece[6]);
+  void RequestedInputExtent(
+    vtkInformation* inInfo, const int whole[6], const int piece[6], int requested[6]);
 
   // One update, step by step (RequestData).
   struct UpdateState;

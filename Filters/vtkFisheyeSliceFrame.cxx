@@ -109,3 +109,12 @@ void vtkFisheyeSliceFrame::SliceToWorld(
   world[this->Axes[1]] = v;
   world[this->Axes[2]] = normalCoordinate;
 }
+
+//------------------------------------------------------------------------------
+bool vtkFisheyeSliceFrame::operator==(const vtkFisheyeSliceFrame& other) const
+{
+  return this->Orientation == other.Orientation &&
+    std::equal(this->Extent, this->Extent + 6, other.Extent) &&
+    std::equal(this->Origin, this->Origin + 3, other.Origin) &&
+    std::equal(this->Spacing, this->Spacing + 3, other.Spacing);
+}

@@ -132,6 +132,9 @@ public:
     return this->Origin[2] + sliceIndex * this->Spacing[2];
   }
 
+  /** Same orientation, extent, origin and spacing. */
+  bool operator==(const vtkFisheyeSliceFrame& other) const;
+
 private:
   int Orientation = XY;
   int Axes[3] = { 0, 1, 2 };

@@ -106,6 +106,7 @@ struct vtkFisheyeSliceResamplerAccess
   {
     return r.Out;
   }
+  static vtkIdType CopyOffset(const vtkFisheyeSliceResampler& r) { return r.CopyOffset; }
 };
 
 namespace
@@ -522,7 +523,8 @@ void CopyColumns(const vtkFisheyeSliceResampler& r, int row, int first, int last
   const RawAccess<T> a = vtkFisheyeSliceResamplerAccess::Raw<T>(r);
   const vtkFisheyeSliceResampler::Slice& s = vtkFisheyeSliceResamplerAccess::In(r);
   const vtkFisheyeSliceResampler::Slice& o = vtkFisheyeSliceResamplerAccess::Out(r);
-  const T* in = a.In + (s.Offset + row * s.StrideV + first * s.StrideU) * a.NC;
+  const T* in = a.In +
+    (vtkFisheyeSliceResamplerAccess::CopyOffset(r) + row * s.StrideV + first * s.StrideU) * a.NC;
   T* out = a.Out + (o.Offset + row * o.StrideV + first * o.StrideU) * a.NC;
   const int n = last - first;
   if (n <= 0)
@@ -571,15 +573,17 @@ vtkFisheyeSliceResampler::RowFunction TypedRowFunction(int mode, int components,
 
 //------------------------------------------------------------------------------
 bool vtkFisheyeSliceResampler::Prepare(vtkDataArray* input, const Slice& inputSlice,
-  int interpolation, vtkDataArray* output, const Slice& outputSlice)
+  int interpolation, vtkDataArray* output, const Slice& outputSlice, const int outputOrigin[2])
 {
+  const int origin[2] = { outputOrigin ? outputOrigin[0] : 0, outputOrigin ? outputOrigin[1] : 0 };
   const auto lastTuple = [](const Slice& s)
   { return s.Offset + (s.NumberOfU - 1) * s.StrideU + (s.NumberOfV - 1) * s.StrideV; };
   this->Typed = nullptr;
   this->TypedCopy = nullptr;
   if (!input || !output || inputSlice.NumberOfU <= 0 || inputSlice.NumberOfV <= 0 ||
-    outputSlice.NumberOfU != inputSlice.NumberOfU ||
-    outputSlice.NumberOfV != inputSlice.NumberOfV ||
+    origin[0] < 0 || origin[1] < 0 || outputSlice.NumberOfU <= 0 || outputSlice.NumberOfV <= 0 ||
+    origin[0] + outputSlice.NumberOfU > inputSlice.NumberOfU ||
+    origin[1] + outputSlice.NumberOfV > inputSlice.NumberOfV ||
     input->GetNumberOfComponents() != output->GetNumberOfComponents() || inputSlice.Offset < 0 ||
     outputSlice.Offset < 0 || lastTuple(inputSlice) >= input->GetNumberOfTuples() ||
     lastTuple(outputSlice) >= output->GetNumberOfTuples())
@@ -590,6 +594,8 @@ bool vtkFisheyeSliceResampler::Prepare(vtkDataArray* input, const Slice& inputSl
   this->Output = output;
   this->In = inputSlice;
   this->Out = outputSlice;
+  this->CopyOffset =
+    inputSlice.Offset + origin[0] * inputSlice.StrideU + origin[1] * inputSlice.StrideV;
   this->Mode = interpolation;
   this->Components = input->GetNumberOfComponents();
   if (input->HasStandardMemoryLayout() && output->HasStandardMemoryLayout() &&
@@ -653,7 +659,7 @@ void vtkFisheyeSliceResampler::CopySpan(int row, int first, int last) const
   for (int col = first; col < last; ++col)
   {
     this->Output->SetTuple(this->Out.Offset + row * this->Out.StrideV + col * this->Out.StrideU,
-      this->In.Offset + row * this->In.StrideV + col * this->In.StrideU, this->Input);
+      this->CopyOffset + row * this->In.StrideV + col * this->In.StrideU, this->Input);
   }
 }
 

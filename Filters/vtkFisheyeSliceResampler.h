@@ -52,10 +52,14 @@ public:
 
   /**
    * Set up sampling `inputSlice` of `input` into `outputSlice` of `output` (same number of
-   * components, same slice size). Returns false when the arrays or slices do not match.
+   * components). Positions are indices of the input slice; rows and columns of ResampleSpan()
+   * and CopySpan() are the output slice's. `outputOrigin` (u, v) is where the output slice's
+   * first sample lies in the input slice (default (0, 0)): CopySpan() copies from there. The
+   * output slice may be smaller than the input slice (an output piece of a larger input) but
+   * must lie inside it. Returns false when the arrays or slices do not match.
    */
   bool Prepare(vtkDataArray* input, const Slice& inputSlice, int interpolation,
-    vtkDataArray* output, const Slice& outputSlice);
+    vtkDataArray* output, const Slice& outputSlice, const int outputOrigin[2] = nullptr);
 
   /**
    * Fill output row `row` from the row's positions (2 floats per sample, u fastest).
@@ -69,8 +73,9 @@ public:
   void ResampleSpan(int row, int first, int last, const float* positions) const;
 
   /**
-   * Copy the samples [first, last) of input row `row` unchanged to the output row: what the
-   * identity shows, bit for bit for every type (no interpolation, no conversion).
+   * Copy the samples [first, last) of output row `row` unchanged from the input (at the same
+   * position, shifted by the output origin): what the identity shows, bit for bit for every
+   * type (no interpolation, no conversion).
    */
   void CopySpan(int row, int first, int last) const;
 
@@ -94,6 +99,7 @@ private:
   vtkDataArray* Output = nullptr;
   Slice In;
   Slice Out;
+  vtkIdType CopyOffset = 0; // input tuple of the output slice's first sample
   int Mode = LINEAR;
   int Components = 1;
   const void* InPointer = nullptr;
