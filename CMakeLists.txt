@@ -9,6 +9,10 @@ if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif ()
 
+# Debian trixie's ParaView 5.13 export files name its Python modules by names the package
+# renamed: see cmake/FisheyeParaViewPythonTargets.cmake (does nothing elsewhere).
+include(cmake/FisheyeParaViewPythonTargets.cmake)
+fisheye_fix_paraview_python_targets()
 find_package(ParaView 5.11 REQUIRED)
 
 include(GNUInstallDirs)
