@@ -30,6 +30,22 @@
 
 namespace
 {
+// ParaView 5.13 dropped vtkSMPVRepresentationProxy's static Get/SetScalarColoring(proxy, ...) of
+// 5.11; the member functions are in both.
+bool UsingScalarColoring(vtkSMProxy* repr)
+{
+  vtkSMPVRepresentationProxy* pvRepr = vtkSMPVRepresentationProxy::SafeDownCast(repr);
+  return pvRepr && pvRepr->GetUsingScalarColoring();
+}
+
+void SetScalarColoring(vtkSMProxy* repr, const char* arrayName, int association)
+{
+  if (vtkSMPVRepresentationProxy* pvRepr = vtkSMPVRepresentationProxy::SafeDownCast(repr))
+  {
+    pvRepr->SetScalarColoring(arrayName, association);
+  }
+}
+
 bool IsImage(pqOutputPort* port)
 {
   vtkPVDataInformation* info = port ? port->getDataInformation() : nullptr;
@@ -151,7 +167,7 @@ bool pqFisheyeLensReaction::startLens()
   // Colouring: the input's coloured array, else its active point scalars.
   std::string arrayName;
   int association = vtkDataObject::POINT;
-  if (inputRepr && vtkSMPVRepresentationProxy::GetUsingScalarColoring(inputRepr))
+  if (inputRepr && UsingScalarColoring(inputRepr))
   {
     vtkSMPropertyHelper colorArray(inputRepr, "ColorArrayName");
     arrayName =
@@ -213,8 +229,8 @@ bool pqFisheyeLensReaction::startLens()
     }
     if (!arrayName.empty())
     {
-      vtkSMPVRepresentationProxy::SetScalarColoring(lensRepr, arrayName.c_str(), association);
-      if (!inputRepr || !vtkSMPVRepresentationProxy::GetUsingScalarColoring(inputRepr))
+      SetScalarColoring(lensRepr, arrayName.c_str(), association);
+      if (!inputRepr || !UsingScalarColoring(inputRepr))
       {
         // A new colormap: the input's whole range, so every slice and lens position shares it.
         if (vtkPVArrayInformation* range =
