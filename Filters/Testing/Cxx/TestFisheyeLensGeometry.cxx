@@ -7,6 +7,7 @@
 #include "vtkFisheyeThinPlateSplineMapping.h"
 #include "vtkThinPlateSplineTransform.h"
 
+#include <algorithm> // std::max({...}): ParaView 5.13's VTK headers no longer bring it
 #include <cmath>
 #include <cstdlib>
 
