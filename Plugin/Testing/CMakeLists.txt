@@ -138,10 +138,51 @@ set(_fisheye_gui_tests
   FisheyeLensTrace
   FisheyeLensStateRoundTrip
   FisheyeLensPanel)
+# The scripts are written for ParaView 5.11 (edit those). Where a later ParaView shows other text
+# than the script checks, the test plays a copy in the build tree with that ParaView's text:
+# - pv.FisheyeLensTrace checks the whole trace; its first lines name ParaView's version, and 5.12
+#   replaced 5.11's closing comment (paraview/smtrace.py: _get_standard_postamble_comment()).
+# - pv.FisheyeLensOrthographicSliceView: on 5.13 the same drag ends at a centre less than a
+#   pixel away (the view's picture is the same: it matches the 5.11 baseline, image error 0).
+# (The texts hold "&#10;": their semicolons rule out CMake lists, hence one call per edit.)
+function (fisheye_edit_gui_script test from to)
+  set(_text "${_fisheye_${test}_text}")
+  if (NOT DEFINED _fisheye_${test}_text)
+    file(READ "${CMAKE_CURRENT_SOURCE_DIR}/XML/${test}.xml" _text)
+    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "XML/${test}.xml")
+  endif ()
+  string(FIND "${_text}" "${from}" _at)
+  if (_at EQUAL -1)
+    message(FATAL_ERROR "XML/${test}.xml no longer contains: ${from}")
+  endif ()
+  string(REPLACE "${from}" "${to}" _text "${_text}")
+  set(_fisheye_${test}_text "${_text}" PARENT_SCOPE)
+endfunction ()
+if (ParaView_VERSION VERSION_GREATER_EQUAL 5.12)
+  fisheye_edit_gui_script(FisheyeLensTrace
+    "paraview version 5.11.0&#10;" "paraview version ${ParaView_VERSION}&#10;")
+  fisheye_edit_gui_script(FisheyeLensTrace
+    "compatibility.minor = 11&#10;" "compatibility.minor = ${ParaView_VERSION_MINOR}&#10;")
+  fisheye_edit_gui_script(FisheyeLensTrace
+    [=[&#10;&#10;#--------------------------------------------&#10;# uncomment the following to render all views&#10;# RenderAllViews()&#10;# alternatively, if you want to write images, you can use SaveScreenshot(...)." />]=]
+    [=[&#10;&#10;&#10;##--------------------------------------------&#10;## You may need to add some code at the end of this python script depending on your usage, eg:&#10;#&#10;## Render all views to see them appears&#10;# RenderAllViews()&#10;#&#10;## Interact with the view, usefull when running from pvpython&#10;# Interact()&#10;#&#10;## Save a screenshot of the active view&#10;# SaveScreenshot(&quot;path/to/screenshot.png&quot;)&#10;#&#10;## Save a screenshot of a layout (multiple splitted view)&#10;# SaveScreenshot(&quot;path/to/screenshot.png&quot;, GetLayout())&#10;#&#10;## Save all &quot;Extractors&quot; from the pipeline browser&#10;# SaveExtracts()&#10;#&#10;## Save a animation of the current active view&#10;# SaveAnimation()&#10;#&#10;## Please refer to the documentation of paraview.simple&#10;## https://www.paraview.org/paraview-docs/latest/python/paraview.simple.html&#10;##--------------------------------------------" />]=])
+endif ()
+if (ParaView_VERSION VERSION_GREATER_EQUAL 5.13)
+  fisheye_edit_gui_script(FisheyeLensOrthographicSliceView
+    [=[arguments="1211.038562345252"]=] [=[arguments="1202.4100108666803"]=])
+  fisheye_edit_gui_script(FisheyeLensOrthographicSliceView
+    [=[arguments="954.3881286527574"]=] [=[arguments="958.7417346280967"]=])
+endif ()
 set(_fisheye_gui_scripts)
 foreach (_fisheye_gui_test IN LISTS _fisheye_gui_tests)
   set(${_fisheye_gui_test}_USES_DIRECT_DATA ON)
-  list(APPEND _fisheye_gui_scripts "${CMAKE_CURRENT_SOURCE_DIR}/XML/${_fisheye_gui_test}.xml")
+  if (DEFINED _fisheye_${_fisheye_gui_test}_text)
+    set(_fisheye_script "${CMAKE_CURRENT_BINARY_DIR}/XML/${_fisheye_gui_test}.xml")
+    file(WRITE "${_fisheye_script}" "${_fisheye_${_fisheye_gui_test}_text}")
+  else ()
+    set(_fisheye_script "${CMAKE_CURRENT_SOURCE_DIR}/XML/${_fisheye_gui_test}.xml")
+  endif ()
+  list(APPEND _fisheye_gui_scripts "${_fisheye_script}")
 endforeach ()
 paraview_add_client_tests(
   LOAD_PLUGIN FisheyeLens
