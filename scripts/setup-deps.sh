@@ -1,21 +1,46 @@
 #!/usr/bin/env bash
-# Installs the Debian bookworm packages FisheyeLens needs to build, run and test.
+# Installs the Debian packages FisheyeLens needs to build, run and test: on Debian 12 bookworm
+# (ParaView 5.11, Qt 5) or Debian 13 trixie (ParaView 5.13, Qt 6), from /etc/os-release.
 # Idempotent: when every package is already installed it only checks and returns (seconds).
 # Never installs python3-vtk9 or libvtk9-dev: they conflict with python3-paraview and break pvpython.
 set -euo pipefail
 
+# paraview-dev's own dependencies are incomplete: find_package(ParaView) also needs the -dev
+# packages of what its CMake files look for (<ParaView_DIR>/*-vtk-module-find-packages.cmake).
 packages=(
   paraview paraview-dev python3-paraview
-  qtbase5-dev libqt5svg5-dev libutfcpp-dev qttools5-dev libqt5x11extras5-dev
-  qtxmlpatterns5-dev-tools libqt5opengl5-dev
+  libutfcpp-dev
   libhdf5-dev libnetcdf-dev libopenmpi-dev libxml2-dev liblzma-dev liblz4-dev libjpeg-dev
-  libtiff-dev libpng-dev zlib1g-dev libtheora-dev libglew-dev libgl2ps-dev libgdal-dev
-  libfreetype-dev libavcodec-dev libavformat-dev libavutil-dev libswscale-dev libeigen3-dev
+  libtiff-dev libpng-dev zlib1g-dev libtheora-dev libglew-dev libgl2ps-dev
+  libfreetype-dev libeigen3-dev
   libexpat1-dev libboost-dev libdouble-conversion-dev libx11-dev libgl-dev libxt-dev
   python3-dev python3-mpi4py python3-numpy
   xvfb xauth xdotool
   cmake g++ make
 )
+
+codename="$(. /etc/os-release 2>/dev/null && echo "${VERSION_CODENAME:-}")"
+case "$codename" in
+  bookworm)
+    # ParaView 5.11 with Qt 5 (its CMake files also look for GDAL and FFMPEG).
+    packages+=(
+      qtbase5-dev libqt5svg5-dev qttools5-dev libqt5x11extras5-dev qtxmlpatterns5-dev-tools
+      libqt5opengl5-dev
+      libgdal-dev libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
+    )
+    ;;
+  trixie)
+    # ParaView 5.13 with Qt 6: Qt6 Core, Gui, Widgets, Network, OpenGL, OpenGLWidgets (base),
+    # Svg, Help (tools), Core5Compat; and Gmsh.
+    packages+=(qt6-base-dev qt6-svg-dev qt6-tools-dev qt6-5compat-dev libgmsh-dev)
+    ;;
+  *)
+    echo "setup-deps: Debian release '${codename:-unknown}' is not one this script knows" \
+      "(bookworm, trixie); install ParaView's development files by hand (README.md," \
+      "\"Supported versions\")" >&2
+    exit 1
+    ;;
+esac
 
 missing=()
 for p in "${packages[@]}"; do
@@ -34,7 +59,7 @@ if [ "$(id -u)" -ne 0 ]; then
   exit 1
 fi
 
-echo "setup-deps: installing ${#missing[@]} Debian packages (a few minutes the first time)"
+echo "setup-deps: installing ${#missing[@]} Debian packages for $codename (a few minutes the first time)"
 export DEBIAN_FRONTEND=noninteractive
 apt-get update -qq
 apt-get install -y -q --no-install-recommends "${missing[@]}" >/tmp/fisheyelens-apt.log 2>&1 || {
