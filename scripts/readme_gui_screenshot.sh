@@ -8,7 +8,8 @@ set -euo pipefail
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${1:-$repo/build}"
 out="${2:-$repo/docs/fisheye-lens-gui.png}"
-plugin_dir="$build/lib/paraview-5.11/plugins/FisheyeLens"
+# lib/paraview-X.Y/: the ParaView version the tree was built against (5.11 bookworm, 5.13 trixie).
+plugin_dir="$(ls -d "$build"/lib/paraview-*/plugins/FisheyeLens 2>/dev/null | head -n 1 || true)"
 [ -f "$plugin_dir/FisheyeLens.so" ] || { echo "no plugin in $plugin_dir (build first)"; exit 1; }
 
 work="$(mktemp -d)"

@@ -26,7 +26,8 @@ fi
 log "building FisheyeLens and fisheye-phantom in $build"
 cmake --build "$build" --target FisheyeLens fisheye-phantom -j"$(nproc)" >&2
 
-plugin_dir="$build/lib/paraview-5.11/plugins/FisheyeLens"
+# lib/paraview-X.Y/: the ParaView version the tree was built against (5.11 bookworm, 5.13 trixie).
+plugin_dir="$(ls -d "$build"/lib/paraview-*/plugins/FisheyeLens 2>/dev/null | head -n 1 || true)"
 plugin="$plugin_dir/FisheyeLens.so"
 phantom_tool="$build/bin/fisheye-phantom"
 for f in "$plugin" "$phantom_tool"; do
