@@ -45,7 +45,9 @@
   <pqevent object="pqClientMainWindow/centralwidget/MultiViewWidget/CoreWidget/qt_tabwidget_stackedwidget/MultiViewWidget1/Container/Frame.0/CentralWidgetFrame/Viewport/1QVTKOpenGLNativeWidget0" command="keyEvent" arguments="6:43:67108864:+:0:1" />
   <pqevent object="pqClientMainWindow/centralwidget/MultiViewWidget/CoreWidget/qt_tabwidget_stackedwidget/MultiViewWidget1/Container/Frame.0/CentralWidgetFrame/Viewport/1QVTKOpenGLNativeWidget0" command="keyEvent" arguments="6:43:67108864:+:0:1" />
   <!-- The panel: the centre on the pore (world 1207.5, 147, 955.5, to within a pixel of the
-       150 x 150 pane; y = slice 14 * 10.5, the widget's plane), the keys' radii, lens on. -->
+       150 x 150 pane; y = slice 14 * 10.5, the widget's plane), the keys' radii, lens on.
+       ParaView 5.13 puts the centre less than a pixel away: its test plays a copy with its
+       values (Plugin/Testing/CMakeLists.txt). -->
   <pqcheck object="pqClientMainWindow/propertiesDock/propertiesPanel/scrollArea/qt_scrollarea_viewport/scrollAreaWidgetContents/PropertiesFrame/ProxyPanel/InteractiveFisheyeLens/centerX" property="text" arguments="1211.038562345252" />
   <pqcheck object="pqClientMainWindow/propertiesDock/propertiesPanel/scrollArea/qt_scrollarea_viewport/scrollAreaWidgetContents/PropertiesFrame/ProxyPanel/InteractiveFisheyeLens/centerY" property="text" arguments="147" />
   <pqcheck object="pqClientMainWindow/propertiesDock/propertiesPanel/scrollArea/qt_scrollarea_viewport/scrollAreaWidgetContents/PropertiesFrame/ProxyPanel/InteractiveFisheyeLens/centerZ" property="text" arguments="954.3881286527574" />

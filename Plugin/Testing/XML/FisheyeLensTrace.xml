@@ -4,7 +4,9 @@
      (Tools > Start Trace, OK), makes the lens larger with + in the view and drags it, applies,
      stops the trace and checks the trace's text in the script editor: one block per stroke (the
      live lens traces each stroke: the key's Radius and InnerRadius, then the drag's Center) with
-     what the key and the drag made them (the same values the panel shows, checked before). The view is compared with Data/Baseline/FisheyeLensTrace.png. -->
+     what the key and the drag made them (the same values the panel shows, checked before). The view is compared with Data/Baseline/FisheyeLensTrace.png.
+     Written for ParaView 5.11: on 5.12 and later the test plays a copy with that version's trace
+     header and closing comment (Plugin/Testing/CMakeLists.txt). -->
 <pqevents>
   <pqevent object="pqClientMainWindow/menubar/menuTools" command="activate" arguments="actionTesting_Window_Size" />
   <pqevent object="pqClientMainWindow/MainControlsToolbar/actionOpenData" command="activate" arguments="" />
