@@ -14,6 +14,14 @@ endif ()
 include(cmake/FisheyeParaViewPythonTargets.cmake)
 fisheye_fix_paraview_python_targets()
 find_package(ParaView 5.11 REQUIRED)
+# The plugin's Qt code is built by paraview_add_plugin() with the Qt ParaView was built with:
+# ParaView 5.12 and later export its major version (PARAVIEW_QT_MAJOR_VERSION), 5.11 is Qt 5 only.
+if (DEFINED PARAVIEW_QT_MAJOR_VERSION)
+  set(FISHEYE_QT_MAJOR_VERSION "${PARAVIEW_QT_MAJOR_VERSION}")
+else ()
+  set(FISHEYE_QT_MAJOR_VERSION 5)
+endif ()
+message(STATUS "FisheyeLens: ParaView ${ParaView_VERSION} (${ParaView_DIR}), Qt ${FISHEYE_QT_MAJOR_VERSION}")
 
 include(GNUInstallDirs)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
