@@ -142,8 +142,9 @@ set(_fisheye_gui_tests
 # than the script checks, the test plays a copy in the build tree with that ParaView's text:
 # - pv.FisheyeLensTrace checks the whole trace; its first lines name ParaView's version, and 5.12
 #   replaced 5.11's closing comment (paraview/smtrace.py: _get_standard_postamble_comment()).
-# - pv.FisheyeLensOrthographicSliceView: on 5.13 the same drag ends at a centre less than a
-#   pixel away (the view's picture is the same: it matches the 5.11 baseline, image error 0).
+# - pv.FisheyeLensOrthographicSliceView: 5.13's top pane maps the same pixels to world points
+#   less than a pixel away (already where the lens follows the cursor, before the drag), so the
+#   drag's centre differs in its digits; the view's picture is the same (5.11 baseline, error 0).
 # (The texts hold "&#10;": their semicolons rule out CMake lists, hence one call per edit.)
 function (fisheye_edit_gui_script test from to)
   set(_text "${_fisheye_${test}_text}")
