@@ -16,24 +16,25 @@ packages=(
   libexpat1-dev libboost-dev libdouble-conversion-dev libx11-dev libgl-dev libxt-dev
   python3-dev python3-mpi4py python3-numpy
   xvfb xauth xdotool
-  python3-pyqt5
   cmake g++ make
 )
 
 codename="$(. /etc/os-release 2>/dev/null && echo "${VERSION_CODENAME:-}")"
 case "$codename" in
   bookworm)
-    # ParaView 5.11 with Qt 5 (its CMake files also look for GDAL and FFMPEG).
+    # ParaView 5.11 with Qt 5 (its CMake files also look for GDAL and FFMPEG); PyQt5 lets the
+    # GUI tests read the panel (the same libQt5 as ParaView).
     packages+=(
       qtbase5-dev libqt5svg5-dev qttools5-dev libqt5x11extras5-dev qtxmlpatterns5-dev-tools
       libqt5opengl5-dev
       libgdal-dev libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
+      python3-pyqt5
     )
     ;;
   trixie)
     # ParaView 5.13 with Qt 6: Qt6 Core, Gui, Widgets, Network, OpenGL, OpenGLWidgets (base),
-    # Svg, Help (tools), Core5Compat; and Gmsh.
-    packages+=(qt6-base-dev qt6-svg-dev qt6-tools-dev qt6-5compat-dev libgmsh-dev)
+    # Svg, Help (tools), Core5Compat; and Gmsh. PyQt6 for the GUI tests (the same libQt6).
+    packages+=(qt6-base-dev qt6-svg-dev qt6-tools-dev qt6-5compat-dev libgmsh-dev python3-pyqt6)
     ;;
   *)
     echo "setup-deps: Debian release '${codename:-unknown}' is not one this script knows" \

@@ -123,7 +123,7 @@ set_tests_properties(Plugin.GUI.RealInput PROPERTIES
 
 # Lens profiles and the read-out under the cursor in the GUI, real X input: the Profile combo box,
 # Ctrl + / Ctrl - on Magnification (live, one undo step each), the read-out equal to a fresh
-# filter's probe under the cursor, "—" off the slice. Needs python3-pyqt5 to read the panel.
+# filter's probe under the cursor, "—" off the slice. Needs python3-pyqt5 (bookworm) or python3-pyqt6 (trixie) to read the panel.
 add_test(NAME Plugin.GUI.ProfilesRealInput
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/GUI/TestFisheyeProfilesRealInput.py"
     "$<TARGET_FILE:ParaView::paraview>" "$<TARGET_FILE_DIR:FisheyeLens>" "${_fisheye_small}"

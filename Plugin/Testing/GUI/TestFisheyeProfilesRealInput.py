@@ -18,7 +18,7 @@ real clicks, keys and mouse moves, checks that
     with magnification 1; hovering adds no undo step and lights no Apply;
   - off the slice (the view's background) and outside the view the read-out shows "—";
   - Sarkar-Brown disables Inner Radius and keeps the image up to date.
-The Lens group is read with PyQt5 (python3-pyqt5, the GUI's own Qt; scripts/setup-deps.sh).
+The Lens group is read with PyQt5 or PyQt6 (python3-pyqt5 on bookworm, python3-pyqt6 on trixie: the GUI's own Qt; scripts/setup-deps.sh).
 Prints "FAIL: ..." for each failed check and exits non-zero.
 """
 import math
@@ -92,9 +92,9 @@ session = Session(paraview, plugin_dir, phantom, scripts_dir, work)
 try:
     state = session.place_window()
     panel = state["panel"]
-    check(panel is not None, "PyQt5 reads the Lens group (python3-pyqt5 installed)")
+    check(panel is not None, "PyQt reads the Lens group (python3-pyqt5 or -pyqt6 installed)")
     if panel is None:
-        raise RuntimeError("no PyQt5: install python3-pyqt5 (scripts/setup-deps.sh)")
+        raise RuntimeError("no PyQt: install python3-pyqt5 (bookworm) or python3-pyqt6 (trixie): scripts/setup-deps.sh")
     check(panel["profile"] is not None and panel["profile"]["text"] == "Thesis TPS" and
           not panel["magnification"]["enabled"] and panel["innerRadius"]["enabled"],
           "start: Profile Thesis TPS, Magnification disabled (%s)" % panel["profile"])

@@ -10,7 +10,7 @@ a JSON reply to $FISHEYE_PROBE_DIR/reply:
            stack's sets, the camera's world units per pixel, and whether the image the view
            shows is up to date: the filter's current output (not updated again here) compared
            value by value with a fresh FisheyeSliceFilter on the same input with the applied
-           lens values. With PyQt5 (python3-pyqt5, the GUI's own Qt) also "panel": the Lens
+           lens values. With PyQt5 / PyQt6 (python3-pyqt5 or -pyqt6: the GUI's own Qt) also "panel": the Lens
            group's read-out texts, which fields are enabled, their screen positions and whether
            Apply is enabled (None without PyQt5).
   readout  state, plus "cursor_point": the output point nearest to the cursor's world position
@@ -30,8 +30,20 @@ LENS_PROPERTIES = ("Center", "Radius", "InnerRadius", "LensEnabled", "Profile", 
 PANEL_LABELS = ("readoutSource", "readoutVoxel", "readoutValue", "readoutMagnification")
 PANEL_FIELDS = ("profile", "radius", "innerRadius", "magnification")
 
-try:  # the GUI's own Qt, seen from Python (Debian's python3-pyqt5 uses the same libQt5)
-    from PyQt5 import QtWidgets
+
+
+def _gui_qt_major():
+    """The Qt the GUI runs on (ParaView 5.11: Qt 5, Debian trixie's 5.13: Qt 6), from the
+    libraries loaded in this process: importing the other PyQt would load a second Qt."""
+    with open("/proc/self/maps") as maps:
+        return 6 if "libQt6Core" in maps.read() else 5
+
+
+try:  # the GUI's own Qt, seen from Python (Debian's python3-pyqt5/6 use the same libQt)
+    if _gui_qt_major() == 6:
+        from PyQt6 import QtWidgets
+    else:
+        from PyQt5 import QtWidgets
 except ImportError:
     QtWidgets = None
 
