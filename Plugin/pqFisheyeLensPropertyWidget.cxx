@@ -490,6 +490,9 @@ void pqFisheyeLensPropertyWidget::lensEdited()
     this->render();
     return;
   }
+  // A Radius typed below Inner Radius takes Inner Radius along (into the same edit): the
+  // filter would reject the pair, and an error for a half-typed lens helps nobody.
+  this->keepInnerRadiusInsideRadius();
   if (!this->canApplyLive())
   {
     Q_EMIT this->changeAvailable();
@@ -498,6 +501,38 @@ void pqFisheyeLensPropertyWidget::lensEdited()
   this->beginLensStroke();
   this->endLensStroke();
   this->render();
+}
+
+//-----------------------------------------------------------------------------
+void pqFisheyeLensPropertyWidget::keepInnerRadiusInsideRadius()
+{
+  vtkSMProperty* radiusProp = this->propertyGroup()->GetProperty("Radius");
+  vtkSMProperty* innerProp = this->propertyGroup()->GetProperty("InnerRadius");
+  vtkSMProperty* profileProp = this->propertyGroup()->GetProperty("Profile");
+  double bounds[6], spacing[3];
+  int extent[6];
+  if (!radiusProp || !innerProp || !profileProp || !this->inputGeometry(bounds, spacing, extent))
+  {
+    return;
+  }
+  int u, v, n;
+  vtkFisheyeSliceFrame::GetAxes(
+    vtkSMUncheckedPropertyHelper(this->proxy(), "SliceOrientation").GetAsInt(), u, v, n);
+  const double px = std::min(spacing[u], spacing[v]);
+  const double radius = vtkSMUncheckedPropertyHelper(radiusProp).GetAsDouble();
+  const double inner = vtkSMUncheckedPropertyHelper(innerProp).GetAsDouble();
+  if (!(px > 0.0) || !(radius > 0.0) || !(inner > 0.0))
+  {
+    return;
+  }
+  // The largest Inner Radius the profile takes: Radius (thesis), a pixel less (flat tops).
+  double range[2];
+  const int profile = vtkSMUncheckedPropertyHelper(profileProp).GetAsInt();
+  vtkFisheyeLensSizing::GetInnerRadiusRange(profile, px, radius, range);
+  if (inner > range[1] && profile != vtkFisheyeLensConstants::PROFILE_SARKAR_BROWN)
+  {
+    vtkSMUncheckedPropertyHelper(innerProp).Set(range[1]);
+  }
 }
 
 //-----------------------------------------------------------------------------

@@ -187,6 +187,8 @@ private:
   void followCursorIfRequested();
   // The input image's bounds, spacing and extent; false without data.
   bool inputGeometry(double bounds[6], double spacing[3], int extent[6]) const;
+  // An Inner Radius the profile cannot take with the edited Radius comes down to its largest.
+  void keepInnerRadiusInsideRadius();
   // Label text and tooltips of the fields from a property's XML label and documentation.
   void labelAndTooltip(vtkSMProperty* prop, QLabel* label, std::initializer_list<QWidget*> fields);
 

@@ -4,6 +4,8 @@
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPVFisheyeLensDefaultsInformation.h"
+#include "vtkPVXMLElement.h"
+#include "vtkProcessModule.h"
 #include "vtkSMProperty.h"
 #include "vtkSMPropertyHelper.h"
 #include "vtkSMSessionProxyManager.h"
@@ -164,8 +166,70 @@ void vtkSMFisheyeSliceFilterProxy::UpdatePipelineInformation()
   this->Superclass::UpdatePipelineInformation();
   if (this->ObjectsCreated && this->HasInput())
   {
+    vtkProcessModule* pm = vtkProcessModule::GetProcessModule();
+    if (!this->LensInitialized && pm && pm->GetSymmetricMPIMode())
+    {
+      this->ApplyInputDefaults();
+    }
     this->LensInitialized = true;
   }
+}
+
+//------------------------------------------------------------------------------
+int vtkSMFisheyeSliceFilterProxy::ReadXMLAttributes(
+  vtkSMSessionProxyManager* pm, vtkPVXMLElement* element)
+{
+  const int status = this->Superclass::ReadXMLAttributes(pm, element);
+  this->DefaultsTime.Modified();
+  return status;
+}
+
+//------------------------------------------------------------------------------
+void vtkSMFisheyeSliceFilterProxy::ApplyInputDefaults()
+{
+  // What the XML's range domains give (Plugin/FisheyeLens.xml): SliceIndex and Center the middle
+  // of their information ranges ("mid"), Radius and InnerRadius their minimum ("min"), from the
+  // information properties this pipeline update just pulled.
+  struct Default
+  {
+    const char* Property;
+    const char* Information;
+    bool Middle;
+  };
+  const Default defaults[] = { { "SliceIndex", "SliceIndexRangeInfo", true },
+    { "Center", "InputBoundsInfo", true }, { "Radius", "RadiusInfo", false },
+    { "InnerRadius", "InnerRadiusInfo", false } };
+  for (const Default& d : defaults)
+  {
+    vtkSMProperty* prop = this->GetProperty(d.Property);
+    vtkSMProperty* info = this->GetProperty(d.Information);
+    if (!prop || !info || prop->GetMTime() > this->DefaultsTime)
+    {
+      continue; // set by the caller (e.g. a keyword argument): kept
+    }
+    vtkSMPropertyHelper range(info);
+    vtkSMPropertyHelper value(prop);
+    const unsigned int n = value.GetNumberOfElements();
+    if (range.GetNumberOfElements() < 2 * n)
+    {
+      continue;
+    }
+    for (unsigned int c = 0; c < n; ++c)
+    {
+      const double lo = range.GetAsDouble(2 * c);
+      const double hi = range.GetAsDouble(2 * c + 1);
+      if (std::strcmp(d.Property, "SliceIndex") == 0)
+      {
+        // vtkSMIntRangeDomain's "mid": (min + max) / 2 in integers.
+        value.Set(c, (range.GetAsInt(2 * c) + range.GetAsInt(2 * c + 1)) / 2);
+      }
+      else
+      {
+        value.Set(c, d.Middle ? 0.5 * (lo + hi) : lo);
+      }
+    }
+  }
+  this->UpdateVTKObjects();
 }
 
 //------------------------------------------------------------------------------
@@ -207,4 +271,5 @@ void vtkSMFisheyeSliceFilterProxy::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "InFollowOrientation: " << this->InFollowOrientation << "\n";
   os << indent << "InPropertyInformationUpdate: " << this->InPropertyInformationUpdate << "\n";
   os << indent << "PushObserverTag: " << this->PushObserverTag << "\n";
+  os << indent << "DefaultsTime: " << this->DefaultsTime.GetMTime() << "\n";
 }

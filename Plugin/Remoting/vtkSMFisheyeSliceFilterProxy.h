@@ -57,7 +57,11 @@ public:
   void UpdateVTKObjects() override;
 
   /**
-   * Also marks the lens as initialized from the input once the filter has one.
+   * Also marks the lens as initialized from the input once the filter has one. In symmetric
+   * MPI mode (`pvbatch --symmetric`), where ParaView disables domain defaults
+   * (vtkSMProperty::ResetToDomainDefaults), it gives SliceIndex, Center, Radius and InnerRadius
+   * the values their domains would give (the input-derived information properties), unless the
+   * script set them: the same defaults as in pvpython.
    */
   void UpdatePipelineInformation() override;
 
@@ -95,6 +99,12 @@ protected:
   void OnPropertyPushed(vtkObject* caller, unsigned long event, void* name);
   // vtkSMProxy pulls the information properties and loads them with LoadState().
   void UpdatePropertyInformationInternal(vtkSMProperty* prop = nullptr) override;
+  // Records when the XML defaults were set (properties modified later were set by the caller).
+  int ReadXMLAttributes(vtkSMSessionProxyManager* pm, vtkPVXMLElement* element) override;
+  // Symmetric MPI mode: the domain defaults ParaView does not apply there.
+  void ApplyInputDefaults();
+
+  vtkTimeStamp DefaultsTime;
 
   int LensOrientation = -1;
   bool LensInitialized = false;

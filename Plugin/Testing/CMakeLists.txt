@@ -216,3 +216,32 @@ endforeach ()
 # The state file is written into the test directory ($PARAVIEW_TEST_ROOT).
 set_tests_properties(pv.FisheyeLensStateRoundTrip PROPERTIES
   RESOURCE_LOCK FisheyeLensState.pvsm)
+
+set(_fisheye_mpi_environment
+  "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+
+# The same GUI tests with the GUI connected to a pvserver (pvcs.<Script>; the plugin loaded on
+# both sides, smTestDriver starting the server): the lens widget, the Lens panel and the live
+# lens across the client-server connection, the view compared with the same baselines.
+set(_fisheye_cs_tests FisheyeLensRenderView FisheyeLensPanel)
+set(_fisheye_cs_scripts)
+foreach (_fisheye_gui_test IN LISTS _fisheye_cs_tests)
+  list(FIND _fisheye_gui_tests "${_fisheye_gui_test}" _at)
+  list(GET _fisheye_gui_scripts ${_at} _fisheye_script)
+  list(APPEND _fisheye_cs_scripts "${_fisheye_script}")
+endforeach ()
+paraview_add_client_server_tests(
+  LOAD_PLUGIN FisheyeLens
+  PLUGIN_PATH "$<TARGET_FILE_DIR:FisheyeLens>"
+  BASELINE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/Data/Baseline"
+  DATA_DIRECTORY "${_fisheye_data}"
+  TEST_SCRIPTS ${_fisheye_cs_scripts})
+foreach (_fisheye_gui_test IN LISTS _fisheye_cs_tests)
+  set_tests_properties(pvcs.${_fisheye_gui_test} PROPERTIES
+    FIXTURES_REQUIRED FisheyePhantomSmall
+    LABELS "FisheyeLens;Plugin;GUI;Rendering;ClientServer"
+    # smTestDriver starts the server with mpiexec: Open MPI refuses root (CI, containers) and
+    # more processes than cores unless told.
+    ENVIRONMENT "${_fisheye_mpi_environment}"
+    TIMEOUT 300)
+endforeach ()
