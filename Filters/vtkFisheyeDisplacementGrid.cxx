@@ -398,7 +398,8 @@ void vtkFisheyeDisplacementGrid::ComputeSpan(
   int row, float* positions, int& first, int& last, int clipFirst, int clipLast) const
 {
   this->Profile->GetRowSpan(row, first, last);
-  first = std::max(first, clipFirst);
+  // Within [clipFirst, clipLast), also when the span lies wholly outside it (then empty).
+  first = std::min(std::max(first, clipFirst), clipLast);
   last = std::max(first, std::min(last, clipLast));
   if (this->Levels.empty())
   {

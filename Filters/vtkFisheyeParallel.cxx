@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <condition_variable>
+#include <cstdlib>
 #include <exception>
 #include <mutex>
 #include <system_error>
@@ -167,7 +168,27 @@ int vtkFisheyeParallel::ResolveThreads(int threads)
     return threads;
   }
   const unsigned int hw = std::thread::hardware_concurrency();
-  return hw > 0 ? static_cast<int>(hw) : 1;
+  const int cores = hw > 0 ? static_cast<int>(hw) : 1;
+  return std::max(1, cores / GetRanksOnNode());
+}
+
+//------------------------------------------------------------------------------
+int vtkFisheyeParallel::GetRanksOnNode()
+{
+  for (const char* name :
+    { "OMPI_COMM_WORLD_LOCAL_SIZE", "MPI_LOCALNRANKS", "SLURM_NTASKS_PER_NODE" })
+  {
+    if (const char* value = std::getenv(name))
+    {
+      char* end = nullptr;
+      const long n = std::strtol(value, &end, 10);
+      if (end != value && n > 0 && n < 1 << 20)
+      {
+        return static_cast<int>(n);
+      }
+    }
+  }
+  return 1;
 }
 
 //------------------------------------------------------------------------------

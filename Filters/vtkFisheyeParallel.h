@@ -28,9 +28,18 @@ class FISHEYELENSFILTERS_EXPORT vtkFisheyeParallel
 {
 public:
   /**
-   * Number of threads For() uses for a request of `threads` (0 = hardware concurrency).
+   * Number of threads For() uses for a request of `threads`: `threads` itself when > 0; for 0
+   * the hardware threads shared among the MPI ranks of this node (GetRanksOnNode()), at least
+   * one, so that several pvbatch / pvserver ranks per node do not oversubscribe its cores.
    */
   static int ResolveThreads(int threads);
+
+  /**
+   * Number of MPI ranks on this node as the MPI launcher says (Open MPI's
+   * OMPI_COMM_WORLD_LOCAL_SIZE, MPICH / Hydra's MPI_LOCALNRANKS, Slurm's
+   * SLURM_NTASKS_PER_NODE); 1 outside MPI.
+   */
+  static int GetRanksOnNode();
 
   /**
    * Run fn(blockBegin, blockEnd) over [begin, end) on up to `threads` threads; blocks hold at

@@ -245,3 +245,32 @@ foreach (_fisheye_gui_test IN LISTS _fisheye_cs_tests)
     ENVIRONMENT "${_fisheye_mpi_environment}"
     TIMEOUT 300)
 endforeach ()
+
+# Distributed: the lens on MPI ranks and through a pvserver gives the serial / builtin answer.
+#   Plugin.MPI.Pieces               mpiexec -n 2 and -n 3 pvbatch: every orientation x output mode
+#                                   x profile, lens across piece boundaries and inside one piece:
+#                                   the serial bytes, pieces sharing at most their boundary plane;
+#                                   the defaults with mpiexec pvbatch and pvbatch --symmetric
+#   Plugin.ClientServer.Python      pvpython connected to pvserver and to mpiexec -n 2 pvserver:
+#                                   defaults, outputs (bytes), ProbeResult, widget proxies
+find_package(MPI COMPONENTS C)
+set(_fisheye_mpiexec "${MPIEXEC_EXECUTABLE}")
+if (NOT _fisheye_mpiexec)
+  set(_fisheye_mpiexec "mpiexec")
+endif ()
+set(_fisheye_distributed_environment
+  "FISHEYE_PVBATCH=$<TARGET_FILE:ParaView::pvbatch>"
+  "FISHEYE_PVSERVER=$<TARGET_FILE:ParaView::pvserver>"
+  "FISHEYE_MPIEXEC=${_fisheye_mpiexec}")
+add_test(NAME Plugin.MPI.Pieces
+  COMMAND "${_fisheye_pvpython}" --dr "${_fisheye_py}/TestFisheyeParallelPieces.py"
+    "${_fisheye_plugin}" "${_fisheye_temp}/MPIPieces" 2 3)
+add_test(NAME Plugin.ClientServer.Python
+  COMMAND "${_fisheye_pvpython}" --dr "${_fisheye_py}/TestFisheyeClientServer.py"
+    "${_fisheye_plugin}" "${_fisheye_small}" "${_fisheye_temp}/ClientServer")
+set_tests_properties(Plugin.MPI.Pieces Plugin.ClientServer.Python PROPERTIES
+  LABELS "FisheyeLens;Plugin;Python;Distributed"
+  ENVIRONMENT "${_fisheye_distributed_environment}"
+  FAIL_REGULAR_EXPRESSION "FAIL:|Traceback"
+  TIMEOUT 900)
+set_tests_properties(Plugin.ClientServer.Python PROPERTIES FIXTURES_REQUIRED FisheyePhantomSmall)

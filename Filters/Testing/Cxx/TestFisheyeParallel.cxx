@@ -6,6 +6,10 @@
 
 #include "vtkFisheyeParallel.h"
 
+#include <algorithm>
+
+#include <thread>
+
 #include <atomic>
 #include <cstdlib>
 #include <stdexcept>
@@ -93,6 +97,27 @@ int main()
     Check(CoversOnce(100000, 2, 1),
       "round " + std::to_string(round) + ": the pool works after an exception");
   }
+  // NumberOfThreads 0 shares the node's cores among the MPI ranks on it.
+  const int hw = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  for (const char* name :
+    { "OMPI_COMM_WORLD_LOCAL_SIZE", "MPI_LOCALNRANKS", "SLURM_NTASKS_PER_NODE" })
+  {
+    unsetenv(name);
+  }
+  Check(vtkFisheyeParallel::GetRanksOnNode() == 1, "outside MPI: one rank on the node");
+  Check(vtkFisheyeParallel::ResolveThreads(0) == hw, "outside MPI: 0 threads = all cores");
+  setenv("OMPI_COMM_WORLD_LOCAL_SIZE", "2", 1);
+  Check(vtkFisheyeParallel::GetRanksOnNode() == 2, "Open MPI, 2 local ranks");
+  Check(vtkFisheyeParallel::ResolveThreads(0) == std::max(1, hw / 2),
+    "2 ranks on the node: each takes half the cores");
+  Check(vtkFisheyeParallel::ResolveThreads(3) == 3, "an explicit thread count is kept");
+  unsetenv("OMPI_COMM_WORLD_LOCAL_SIZE");
+  setenv("MPI_LOCALNRANKS", "1000", 1);
+  Check(vtkFisheyeParallel::ResolveThreads(0) == 1, "more ranks than cores: one thread each");
+  setenv("MPI_LOCALNRANKS", "garbage", 1);
+  Check(vtkFisheyeParallel::GetRanksOnNode() == 1, "an unreadable rank count is ignored");
+  unsetenv("MPI_LOCALNRANKS");
+
   std::cout << Failures() << " failed checks" << std::endl;
   return Failures() == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }
