@@ -21,14 +21,20 @@
  * assertions), 1 otherwise.
  */
 
+#include "vtkFisheyeDisplacementGrid.h"
+#include "vtkFisheyeLensConstants.h"
 #include "vtkFisheyeLensLandmarks.h"
+#include "vtkFisheyeLensProfile.h"
+#include "vtkFisheyeParallel.h"
 #include "vtkFisheyeSimd.h"
 #include "vtkFisheyeSliceFilter.h"
 #include "vtkFisheyeSliceFrame.h"
+#include "vtkFisheyeSliceResampler.h"
 #include "vtkFisheyeThinPlateSplineMapping.h"
 
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
+#include "vtkExtractVOI.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkImageReslice.h"
@@ -61,6 +67,7 @@
 #include <iostream>
 #include <limits>
 #include <map>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -334,6 +341,17 @@ struct Options
   bool Smoke = false;
   double Spacing = 10.5;
   bool LiftCapsForFilter = false;
+  // Issue 4's measurements (the thesis method, accuracy, locality, memory); off with
+  // --radial-only.
+  bool Issue4 = true;
+  // Issue 11's radial profiles against the copy of the slice; off with --no-radial.
+  bool Radial = true;
+  std::vector<int> RadialSizes = { 1024, 2048, 4096 };
+  std::vector<int> Profiles = { vtkFisheyeLensConstants::PROFILE_LINEAR,
+    vtkFisheyeLensConstants::PROFILE_GAUSSIAN, vtkFisheyeLensConstants::PROFILE_SARKAR_BROWN };
+  int RadialMoves = 60;
+  int Rounds = 6;
+  double Magnification = 2.0;
 };
 
 void Usage(std::ostream& os)
@@ -351,6 +369,14 @@ void Usage(std::ostream& os)
         "  --lift-caps-for-filter   time the filter with vtkSMPTools STDThread and the\n"
         "                      vtkMultiThreader cap lifted (default: ParaView's shipped\n"
         "                      Sequential backend and a 1-thread cap, as pvpython)\n"
+        "  --radial-only       only the radial profiles (issue 11), not issue 4's tables\n"
+        "  --no-radial         only issue 4's tables, not the radial profiles\n"
+        "  --radial-sizes A,B  slice sizes of the radial profiles (default 1024,2048,4096)\n"
+        "  --profiles LIST     radial profiles: linear, gaussian, sarkar-brown or 1, 2, 3\n"
+        "                      (default all three)\n"
+        "  --radial-moves N    timed moves per column of the radial benchmark (default 60)\n"
+        "  --rounds R          interleaved rounds the radial moves are split into (default 6)\n"
+        "  --magnification M   Magnification of the radial profiles (default 2)\n"
         "  --smoke             tiny run for ctest: sizes 64,128, 3 moves, 128x128x64 volume\n"
         "  --help\n";
 }
@@ -381,7 +407,8 @@ bool ParseIntList(const std::string& text, std::vector<int>& out, bool allowAll)
 
 bool ParseOptions(int argc, char* argv[], Options& o)
 {
-  bool sizesSet = false, memorySizeSet = false;
+  bool sizesSet = false, memorySizeSet = false, radialSizesSet = false, radialMovesSet = false,
+       roundsSet = false;
   for (int a = 1; a < argc; ++a)
   {
     const std::string arg = argv[a];
@@ -486,6 +513,77 @@ bool ParseOptions(int argc, char* argv[], Options& o)
     {
       o.LiftCapsForFilter = true;
     }
+    else if (arg == "--radial-only")
+    {
+      o.Issue4 = false;
+      o.Radial = true;
+    }
+    else if (arg == "--no-radial")
+    {
+      o.Radial = false;
+    }
+    else if (arg == "--radial-sizes")
+    {
+      if (!value(v) || !ParseIntList(v, o.RadialSizes, false) ||
+        *std::min_element(o.RadialSizes.begin(), o.RadialSizes.end()) < 16)
+      {
+        std::cerr << "bad --radial-sizes (sizes >= 16)\n";
+        return false;
+      }
+      radialSizesSet = true;
+    }
+    else if (arg == "--profiles")
+    {
+      if (!value(v))
+      {
+        return false;
+      }
+      o.Profiles.clear();
+      std::stringstream ss(v);
+      std::string item;
+      while (std::getline(ss, item, ','))
+      {
+        item = Trim(item);
+        std::string lower = item;
+        std::transform(lower.begin(), lower.end(), lower.begin(),
+          [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
+        const int p = lower == "linear" || lower == "1" ? vtkFisheyeLensConstants::PROFILE_LINEAR
+          : lower == "gaussian" || lower == "2"         ? vtkFisheyeLensConstants::PROFILE_GAUSSIAN
+          : lower == "sarkar-brown" || lower == "3" ? vtkFisheyeLensConstants::PROFILE_SARKAR_BROWN
+                                                    : -1;
+        if (p < 0)
+        {
+          std::cerr << "bad --profiles entry '" << item << "' (linear, gaussian, sarkar-brown)\n";
+          return false;
+        }
+        o.Profiles.push_back(p);
+      }
+      if (o.Profiles.empty())
+      {
+        std::cerr << "bad --profiles\n";
+        return false;
+      }
+    }
+    else if (arg == "--radial-moves" || arg == "--rounds")
+    {
+      std::vector<int> m;
+      if (!value(v) || !ParseIntList(v, m, false) || m.size() != 1)
+      {
+        std::cerr << "bad " << arg << "\n";
+        return false;
+      }
+      (arg == "--rounds" ? o.Rounds : o.RadialMoves) = m[0];
+      (arg == "--rounds" ? roundsSet : radialMovesSet) = true;
+    }
+    else if (arg == "--magnification")
+    {
+      if (!value(v) || !(std::atof(v.c_str()) >= 1.0) || !(std::atof(v.c_str()) <= 16.0))
+      {
+        std::cerr << "bad --magnification (1 to 16)\n";
+        return false;
+      }
+      o.Magnification = std::atof(v.c_str());
+    }
     else if (arg == "--smoke")
     {
       o.Smoke = true;
@@ -512,6 +610,18 @@ bool ParseOptions(int argc, char* argv[], Options& o)
       o.MemorySize[0] = 128;
       o.MemorySize[1] = 128;
       o.MemorySize[2] = 64;
+    }
+    if (!radialSizesSet)
+    {
+      o.RadialSizes = { 64, 128 };
+    }
+    if (!radialMovesSet)
+    {
+      o.RadialMoves = 4;
+    }
+    if (!roundsSet)
+    {
+      o.Rounds = 2;
     }
   }
   return true;
@@ -1506,6 +1616,684 @@ std::string SizeLabel(int n)
   return std::to_string(n) + "x" + std::to_string(n);
 }
 
+//==============================================================================
+// Radial profiles (issue 11): a lens move against the copy of the slice
+//==============================================================================
+/**
+ * An n x n x 3 volume of XY slices (slice z: the CT-like pattern shifted by 37 z px along x);
+ * the radial benchmark's lens works on slice 1, read in place, as a slice of a volume is in
+ * ParaView.
+ */
+vtkSmartPointer<vtkImageData> MakeCTVolume(int n, double spacing, int vtkType)
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetExtent(0, n - 1, 0, n - 1, 0, 2);
+  double origin[3];
+  SliceOrigin(spacing, origin);
+  image->SetOrigin(origin);
+  image->SetSpacing(spacing, spacing, spacing);
+  image->AllocateScalars(vtkType, 1);
+  vtkDataArray* scalars = image->GetPointData()->GetScalars();
+  scalars->SetName("CT");
+  void* ptr = scalars->GetVoidPointer(0);
+  ParallelFor(3 * static_cast<std::int64_t>(n), HardwareThreads(),
+    [&](std::int64_t r0, std::int64_t r1)
+    {
+      for (std::int64_t r = r0; r < r1; ++r)
+      {
+        const std::int64_t z = r / n;
+        const std::int64_t j = r % n;
+        for (int i = 0; i < n; ++i)
+        {
+          const double v = CTPattern(static_cast<double>(i + 37 * z), static_cast<double>(j));
+          const std::int64_t id = r * n + i;
+          if (vtkType == VTK_FLOAT)
+          {
+            static_cast<float*>(ptr)[id] = static_cast<float>(v);
+          }
+          else
+          {
+            static_cast<std::uint16_t*>(ptr)[id] = static_cast<std::uint16_t>(std::lround(v));
+          }
+        }
+      }
+    });
+  return image;
+}
+
+/** Median, quartiles and extremes of a column's samples (ms). */
+struct Spread
+{
+  int N = 0;
+  double Median = NAN, Q1 = NAN, Q3 = NAN, Min = NAN, Max = NAN;
+};
+
+Spread Describe(std::vector<double> s)
+{
+  Spread d;
+  d.N = static_cast<int>(s.size());
+  if (s.empty())
+  {
+    return d;
+  }
+  std::sort(s.begin(), s.end());
+  // Linear interpolation between order statistics (as numpy's default percentile).
+  const auto quantile = [&](double q)
+  {
+    const double x = q * (s.size() - 1);
+    const std::size_t i = static_cast<std::size_t>(x);
+    const double f = x - i;
+    return i + 1 < s.size() ? s[i] + f * (s[i + 1] - s[i]) : s[i];
+  };
+  d.Median = quantile(0.5);
+  d.Q1 = quantile(0.25);
+  d.Q3 = quantile(0.75);
+  d.Min = s.front();
+  d.Max = s.back();
+  return d;
+}
+
+/** "median (q1-q3)" in ms. */
+std::string SpreadText(const Spread& s)
+{
+  if (s.N == 0)
+  {
+    return "-";
+  }
+  return Ms(s.Median) + " (" + Ms(s.Q1) + "-" + Ms(s.Q3) + ")";
+}
+
+/** One timed column of the radial benchmark: Step(k) performs step k, returns ms (< 0: failed). */
+struct TimedColumn
+{
+  std::string Key;
+  std::function<double(int)> Step;
+  std::vector<double> Samples;
+  int Next = 0;
+  bool Failed = false;
+};
+
+/**
+ * All columns' steps in `rounds` interleaved rounds: per round and column one untimed warm-up
+ * step, then the column's share of `moves` timed steps; a column's step index runs on across
+ * rounds (the lens keeps being dragged). A change of the machine's load during the run then
+ * weighs on every column alike.
+ */
+void RunInterleaved(std::vector<TimedColumn>& columns, int moves, int rounds)
+{
+  rounds = std::max(1, std::min(rounds, moves));
+  for (int r = 0; r < rounds; ++r)
+  {
+    const int share = moves / rounds + (r < moves % rounds ? 1 : 0);
+    for (TimedColumn& c : columns)
+    {
+      for (int j = 0; j <= share && !c.Failed; ++j)
+      {
+        const double ms = c.Step(c.Next++);
+        if (ms < 0.0)
+        {
+          c.Failed = true;
+        }
+        else if (j > 0)
+        {
+          c.Samples.push_back(ms);
+        }
+      }
+    }
+  }
+}
+
+/** The radial benchmark's lens filter: Slice mode, XY slice 1 of the volume, linear. */
+vtkSmartPointer<vtkFisheyeSliceFilter> NewVolumeLensFilter(vtkImageData* volume, int profile,
+  double magnification, double radius, double innerRadius, int threads)
+{
+  auto filter = vtkSmartPointer<vtkFisheyeSliceFilter>::New();
+  filter->SetInputData(volume);
+  filter->SetSliceOrientationToXY();
+  filter->SetSliceIndex(1);
+  filter->SetOutputMode(vtkFisheyeSliceFilter::OUTPUT_SLICE);
+  filter->SetInterpolation(vtkFisheyeSliceFilter::INTERPOLATION_LINEAR);
+  filter->SetRadius(radius);
+  filter->SetInnerRadius(innerRadius);
+  filter->SetProfile(profile);
+  filter->SetMagnification(magnification);
+  filter->SetLensEnabled(1);
+  filter->SetNumberOfThreads(threads);
+  return filter;
+}
+
+/** FNV-1a, 64 bits. */
+std::uint64_t Fnv1a(const void* data, std::size_t bytes, std::uint64_t h = 0xcbf29ce484222325ull)
+{
+  const unsigned char* p = static_cast<const unsigned char*>(data);
+  for (std::size_t i = 0; i < bytes; ++i)
+  {
+    h = (h ^ p[i]) * 0x100000001b3ull;
+  }
+  return h;
+}
+
+std::string Hex(std::uint64_t h)
+{
+  char buf[24];
+  std::snprintf(buf, sizeof(buf), "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+/** What one radial lens output holds (for the before/after comparison of outputs). */
+struct RadialOutputCheck
+{
+  std::string Profile;
+  std::string Type;
+  int N = 0;
+  std::uint64_t Hash = 0; // FNV-1a of the scalars' bytes, then of the cached range and finite range
+  double Range[2] = { NAN, NAN };
+  std::int64_t OutsidePixels = 0;    // pixels at r >= R (+ a hair)
+  std::int64_t OutsideDifferent = 0; // of those, bits differing from the input slice (must be 0)
+  std::int64_t InsideChanged = 0;    // pixels at r < R whose value differs from the input's
+};
+
+/** A radial lens output at lens position `move` against its input slice. */
+RadialOutputCheck CheckRadialOutput(vtkFisheyeSliceFilter* filter, vtkImageData* volume,
+  const Lens& lens, int move, const std::string& profile, const std::string& type)
+{
+  RadialOutputCheck r;
+  r.Profile = profile;
+  r.Type = type;
+  r.N = lens.N;
+  double c[3];
+  lens.MoveCenterWorld(move, c);
+  c[2] = lens.Origin[2] + lens.Spacing;
+  filter->SetCenter(c);
+  filter->Update();
+  vtkImageData* out = filter->GetOutput();
+  const std::string what = "radial output check " + profile + " " + type + " " + SizeLabel(lens.N);
+  if (!CheckSliceOutput(out, lens.N, 1, what))
+  {
+    return r;
+  }
+  vtkDataArray* o = out->GetPointData()->GetScalars();
+  vtkDataArray* in = volume->GetPointData()->GetScalars();
+  const int bytes = o->GetDataTypeSize();
+  const std::size_t pixels = static_cast<std::size_t>(lens.N) * lens.N;
+  const unsigned char* op = static_cast<const unsigned char*>(o->GetVoidPointer(0));
+  const unsigned char* ip = static_cast<const unsigned char*>(in->GetVoidPointer(0)) + pixels * bytes;
+  r.Hash = Fnv1a(op, pixels * bytes);
+  // The range caches the filter stored (GetRange() reads them without a pass when present).
+  double finite[2];
+  o->GetRange(r.Range, 0);
+  o->GetFiniteRange(finite, 0);
+  r.Hash = Fnv1a(r.Range, sizeof(r.Range), r.Hash);
+  r.Hash = Fnv1a(finite, sizeof(finite), r.Hash);
+  const double radius = lens.Radius();
+  const double hair = 1e-9 * radius;
+  for (int j = 0; j < lens.N; ++j)
+  {
+    const double dv = lens.Origin[1] + j * lens.Spacing - c[1];
+    for (int i = 0; i < lens.N; ++i)
+    {
+      const double du = lens.Origin[0] + i * lens.Spacing - c[0];
+      const std::size_t id = static_cast<std::size_t>(j) * lens.N + i;
+      const bool same = std::memcmp(op + id * bytes, ip + id * bytes, bytes) == 0;
+      if (std::sqrt(du * du + dv * dv) >= radius + hair)
+      {
+        ++r.OutsidePixels;
+        r.OutsideDifferent += same ? 0 : 1;
+      }
+      else
+      {
+        r.InsideChanged += same ? 0 : 1;
+      }
+    }
+  }
+  // The thesis spline moves pixels far outside R (its known flaw): counted, not a failure.
+  if (r.OutsideDifferent != 0 && profile != "Thesis TPS")
+  {
+    Fail(what + ": " + std::to_string(r.OutsideDifferent) +
+      " pixels at or beyond Radius differ from the input");
+  }
+  if (r.InsideChanged == 0 && lens.N >= 64)
+  {
+    Fail(what + ": the lens changed no pixel inside Radius");
+  }
+  return r;
+}
+
+/** One (type, size, threads) cell of the radial benchmark. */
+struct RadialCell
+{
+  std::string Type;
+  int N = 0;
+  int Threads = 0;
+  Spread Memcpy, MemcpyThreads, ExtractVOI, DeepCopy, CopyPath, Thesis;
+  std::map<int, Spread> Move; // per profile
+  std::map<int, Spread> Area; // per profile: the span work alone
+  std::map<int, double> DiscPixels; // per profile: mean pixels resampled per move
+};
+
+/**
+ * The lens-area work alone, as the filter does it per lens move, with its own classes: the
+ * profile set up for the new centre, the displacement grid "built" (nothing for a radial
+ * profile), and for each row of the lens' bounding rows its span's positions computed and
+ * resampled (vtkFisheyeDisplacementGrid::ComputeSpan + vtkFisheyeSliceResampler::ResampleSpan),
+ * on the filter's thread pool with the filter's row blocks. Not done: the copy of the rest of
+ * the row, the range caches, the pipeline.
+ */
+struct AreaWork
+{
+  vtkFisheyeSliceFrame Frame;
+  std::unique_ptr<vtkFisheyeLensProfile> Profile;
+  vtkFisheyeDisplacementGrid Grid;
+  vtkFisheyeSliceResampler Resampler;
+  vtkSmartPointer<vtkDataArray> Output;
+  vtkFisheyeLensProfile::Lens Parameters;
+  int Threads = 0;
+  std::atomic<long long> Pixels{ 0 };
+  long long Moves = 0;
+  long long TotalPixels = 0;
+
+  bool Setup(vtkImageData* volume, int profile, double magnification, const Lens& lens, int threads)
+  {
+    this->Frame = vtkFisheyeSliceFrame(vtkFisheyeSliceFrame::XY, volume->GetExtent(),
+      volume->GetOrigin(), volume->GetSpacing());
+    this->Profile = vtkFisheyeLensProfile::New(profile);
+    this->Threads = threads;
+    vtkDataArray* in = volume->GetPointData()->GetScalars();
+    this->Output = vtkSmartPointer<vtkDataArray>::Take(in->NewInstance());
+    this->Output->SetNumberOfTuples(static_cast<vtkIdType>(lens.N) * lens.N);
+    std::memset(this->Output->GetVoidPointer(0), 0,
+      static_cast<std::size_t>(lens.N) * lens.N * in->GetDataTypeSize());
+    vtkFisheyeSliceResampler::Slice inSlice, outSlice;
+    inSlice.Offset = static_cast<vtkIdType>(lens.N) * lens.N; // slice z = 1
+    inSlice.StrideU = outSlice.StrideU = 1;
+    inSlice.StrideV = outSlice.StrideV = lens.N;
+    inSlice.NumberOfU = inSlice.NumberOfV = outSlice.NumberOfU = outSlice.NumberOfV = lens.N;
+    this->Parameters.Radius = lens.Radius();
+    this->Parameters.InnerRadius = lens.InnerRadius();
+    this->Parameters.Magnification = magnification;
+    return this->Profile &&
+      this->Resampler.Prepare(in, inSlice, vtkFisheyeSliceResampler::LINEAR, this->Output, outSlice);
+  }
+
+  /** One lens move's span work with the centre at world (cu, cv); false on failure. */
+  bool Move(double cu, double cv)
+  {
+    this->Parameters.CenterU = cu;
+    this->Parameters.CenterV = cv;
+    std::string why;
+    if (!this->Profile->SetLens(this->Frame, this->Parameters, why))
+    {
+      Fail("lens-area work: " + why);
+      return false;
+    }
+    this->Grid.Build(*this->Profile, this->Threads);
+    const int nu = this->Frame.GetNumberOfU();
+    const int nv = this->Frame.GetNumberOfV();
+    const double cj = this->Frame.VToIndex(cv) - this->Frame.GetLocalExtent()[2];
+    const double rj = this->Parameters.Radius / this->Frame.GetSpacingV();
+    const vtkIdType j0 = std::max<vtkIdType>(0, static_cast<vtkIdType>(std::floor(cj - rj)) - 1);
+    const vtkIdType j1 = std::min<vtkIdType>(nv, static_cast<vtkIdType>(std::ceil(cj + rj)) + 2);
+    this->Pixels = 0;
+    vtkFisheyeParallel::For(j0, std::max(j0, j1), this->Threads, std::max(1, 8192 / std::max(1, nu)),
+      [&](vtkIdType begin, vtkIdType end)
+      {
+        std::vector<float> positions(2 * static_cast<std::size_t>(nu));
+        long long pixels = 0;
+        for (vtkIdType j = begin; j < end; ++j)
+        {
+          int first, last;
+          this->Grid.ComputeSpan(static_cast<int>(j), positions.data(), first, last);
+          this->Resampler.ResampleSpan(static_cast<int>(j), first, last, positions.data());
+          pixels += std::max(0, last - first);
+        }
+        this->Pixels += pixels;
+      });
+    this->TotalPixels += this->Pixels;
+    ++this->Moves;
+    return true;
+  }
+};
+
+/** memcpy of the slice's bytes into `dst`, rows split in blocks on the filter's thread pool. */
+void ParallelMemcpy(void* dst, const void* src, int rows, std::size_t rowBytes, int nu, int threads)
+{
+  vtkFisheyeParallel::For(0, rows, threads, std::max(1, 8192 / std::max(1, nu)),
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      std::memcpy(static_cast<char*>(dst) + begin * rowBytes,
+        static_cast<const char*>(src) + begin * rowBytes, (end - begin) * rowBytes);
+    });
+}
+
+struct RadialResult
+{
+  bool Ran = false;
+  std::vector<RadialCell> Cells;
+  std::vector<RadialOutputCheck> Outputs;
+};
+
+RadialResult RunRadial(const Options& o, const std::function<void(const std::string&)>& progress)
+{
+  RadialResult result;
+  result.Ran = true;
+  SetFilterThreading(o);
+  const char* typeNames[2] = { "float32", "uint16" };
+  const int types[2] = { VTK_FLOAT, VTK_UNSIGNED_SHORT };
+  for (int t = 0; t < 2; ++t)
+  {
+    for (int n : o.RadialSizes)
+    {
+      const Lens lens(n, o.Spacing);
+      vtkSmartPointer<vtkImageData> volume = MakeCTVolume(n, o.Spacing, types[t]);
+      vtkDataArray* scalars = volume->GetPointData()->GetScalars();
+      const std::size_t sliceBytes = static_cast<std::size_t>(n) * n * scalars->GetDataTypeSize();
+      const void* slice1 = static_cast<const char*>(scalars->GetVoidPointer(0)) + sliceBytes;
+      // The slice as its own image, for vtkImageData::DeepCopy.
+      vtkSmartPointer<vtkImageData> sliceImage;
+      {
+        vtkNew<vtkExtractVOI> voi;
+        voi->SetInputData(volume);
+        voi->SetVOI(0, n - 1, 0, n - 1, 1, 1);
+        voi->Update();
+        sliceImage = vtkSmartPointer<vtkImageData>::New();
+        sliceImage->DeepCopy(voi->GetOutput());
+      }
+      const double zSlice = lens.Origin[2] + lens.Spacing;
+      for (int threads : o.Threads)
+      {
+        const std::string label =
+          std::string(typeNames[t]) + " " + SizeLabel(n) + " threads " + ThreadLabel(threads);
+        progress("radial profiles " + label);
+        RadialCell cell;
+        cell.Type = typeNames[t];
+        cell.N = n;
+        cell.Threads = threads;
+        std::vector<TimedColumn> columns;
+        const int errorsBefore = Messages->Errors;
+
+        // The copies of the slice.
+        std::vector<unsigned char> dst1(sliceBytes, 1), dstT(sliceBytes, 1);
+        volatile unsigned char sink = 0;
+        columns.push_back({ "memcpy",
+          [&](int) -> double
+          {
+            const Clock::time_point start = Clock::now();
+            std::memcpy(dst1.data(), slice1, sliceBytes);
+            const double ms = MsSince(start);
+            sink = sink + dst1[sliceBytes / 2];
+            return ms;
+          } });
+        columns.push_back({ "memcpyT",
+          [&](int) -> double
+          {
+            const Clock::time_point start = Clock::now();
+            ParallelMemcpy(dstT.data(), slice1, n, sliceBytes / n, n, threads);
+            const double ms = MsSince(start);
+            sink = sink + dstT[sliceBytes / 2];
+            return ms;
+          } });
+        vtkNew<vtkExtractVOI> voi;
+        voi->SetInputData(volume);
+        voi->SetVOI(0, n - 1, 0, n - 1, 1, 1);
+        columns.push_back({ "ExtractVOI",
+          [&](int) -> double
+          {
+            const Clock::time_point start = Clock::now();
+            voi->Modified();
+            voi->Update();
+            const double ms = MsSince(start);
+            vtkImageData* out = voi->GetOutput();
+            if (!CheckSliceOutput(out, n, 1, "ExtractVOI " + label) ||
+              out->GetPointData()->GetScalars()->GetVoidPointer(0) == scalars->GetVoidPointer(0))
+            {
+              Fail("ExtractVOI " + label + ": no copy");
+              return -1.0;
+            }
+            return ms;
+          } });
+        columns.push_back({ "DeepCopy",
+          [&](int) -> double
+          {
+            const Clock::time_point start = Clock::now();
+            vtkNew<vtkImageData> copy;
+            copy->DeepCopy(sliceImage);
+            const double ms = MsSince(start);
+            return CheckSliceOutput(copy, n, 1, "DeepCopy " + label) ? ms : -1.0;
+          } });
+
+        // The filter: a lens with no pixel inside (R = 0.5 px with the centre between pixels:
+        // the rows are copied, the range caches gathered, nothing resampled), the thesis TPS and
+        // the radial profiles. Each column keeps its own filter (and its two output arrays).
+        std::vector<std::pair<std::string, vtkSmartPointer<vtkFisheyeSliceFilter>>> filters;
+        filters.emplace_back("copy path",
+          NewVolumeLensFilter(volume, vtkFisheyeLensConstants::PROFILE_LINEAR, o.Magnification,
+            0.5 * lens.Spacing, 0.25 * lens.Spacing, threads));
+        filters.emplace_back("Thesis TPS",
+          NewVolumeLensFilter(volume, vtkFisheyeLensConstants::PROFILE_THESIS_TPS, o.Magnification,
+            lens.Radius(), lens.InnerRadius(), threads));
+        for (int p : o.Profiles)
+        {
+          filters.emplace_back(vtkFisheyeLensConstants::GetProfileName(p),
+            NewVolumeLensFilter(
+              volume, p, o.Magnification, lens.Radius(), lens.InnerRadius(), threads));
+        }
+        for (auto& f : filters)
+        {
+          vtkFisheyeSliceFilter* filter = f.second;
+          const std::string what = f.first + " " + label;
+          columns.push_back({ f.first,
+            [&lens, filter, what, zSlice, n](int k) -> double
+            {
+              double c[3];
+              lens.MoveCenterWorld(k, c);
+              c[2] = zSlice;
+              const Clock::time_point start = Clock::now();
+              filter->SetCenter(c);
+              filter->Update();
+              const double ms = MsSince(start);
+              return CheckSliceOutput(filter->GetOutput(), n, 1, what) ? ms : -1.0;
+            } });
+        }
+        // The lens-area work alone, per radial profile.
+        std::vector<std::unique_ptr<AreaWork>> areas;
+        for (int p : o.Profiles)
+        {
+          areas.emplace_back(new AreaWork);
+          AreaWork* area = areas.back().get();
+          if (!area->Setup(volume, p, o.Magnification, lens, threads))
+          {
+            Fail("lens-area work set-up " + label);
+            continue;
+          }
+          columns.push_back({ std::string("area ") + vtkFisheyeLensConstants::GetProfileName(p),
+            [&lens, area](int k) -> double
+            {
+              double c[3];
+              lens.MoveCenterWorld(k, c);
+              const Clock::time_point start = Clock::now();
+              const bool ok = area->Move(c[0], c[1]);
+              const double ms = MsSince(start);
+              return ok ? ms : -1.0;
+            } });
+        }
+
+        RunInterleaved(columns, o.RadialMoves, o.Rounds);
+        (void)sink;
+        for (const TimedColumn& c : columns)
+        {
+          if (c.Failed || c.Samples.empty())
+          {
+            Fail("radial " + c.Key + " " + label + ": no timing");
+          }
+        }
+        if (Messages->Errors != errorsBefore)
+        {
+          Fail("radial " + label + ": VTK reported errors");
+        }
+        const auto spreadOf = [&](const std::string& key)
+        {
+          for (const TimedColumn& c : columns)
+          {
+            if (c.Key == key)
+            {
+              return Describe(c.Samples);
+            }
+          }
+          return Spread();
+        };
+        cell.Memcpy = spreadOf("memcpy");
+        cell.MemcpyThreads = spreadOf("memcpyT");
+        cell.ExtractVOI = spreadOf("ExtractVOI");
+        cell.DeepCopy = spreadOf("DeepCopy");
+        cell.CopyPath = spreadOf("copy path");
+        cell.Thesis = spreadOf("Thesis TPS");
+        for (std::size_t a = 0; a < o.Profiles.size(); ++a)
+        {
+          const int p = o.Profiles[a];
+          const std::string name = vtkFisheyeLensConstants::GetProfileName(p);
+          cell.Move[p] = spreadOf(name);
+          cell.Area[p] = spreadOf("area " + name);
+          cell.DiscPixels[p] = areas[a]->Moves
+            ? static_cast<double>(areas[a]->TotalPixels) / areas[a]->Moves
+            : NAN;
+        }
+        result.Cells.push_back(cell);
+
+        // The outputs at one lens position (untimed): every pixel at or beyond R bit for bit the
+        // input's; a hash to compare builds (before / after a change of the filter).
+        if (threads == o.Threads.front())
+        {
+          for (auto& f : filters)
+          {
+            if (f.first != "copy path")
+            {
+              result.Outputs.push_back(
+                CheckRadialOutput(f.second, volume, lens, 7, f.first, typeNames[t]));
+            }
+          }
+        }
+      }
+    }
+  }
+  return result;
+}
+
+void ReportRadial(const Options& o, const RadialResult& r, std::ostream& os)
+{
+  os << "Radial profiles (issue 11): a lens move against the copy of the slice\n"
+        "  input: n x n x 3 volume (float32 or uint16, CT-like pattern, spacing "
+     << o.Spacing
+     << "), the lens on XY slice 1 (read in place); Slice mode, linear, R = min(80 px, 0.4 L),"
+        " Ri = 7/8 R, Magnification "
+     << o.Magnification
+     << ";\n"
+        "  ms per move: median (q1-q3) of "
+     << o.RadialMoves << " moves in " << o.Rounds
+     << " interleaved rounds (each round: every column in turn, one untimed warm-up step "
+        "each);\n"
+        "  the lens is dragged by (3, 2) px per move (triangle wave up to (30, 20) px), "
+        "SetCenter + Update, the filter's threading as in pvpython (its own thread pool);\n"
+        "  copies of the slice: memcpy = std::memcpy of the slice's bytes into a buffer allocated"
+        " once (1 thread); memcpy T = the same split in row blocks on the filter's thread pool\n"
+        "  (the filter's threads); ExtractVOI = vtkExtractVOI of slice 1 (a new output each "
+        "time); DeepCopy = vtkImageData::DeepCopy of the slice as its own image (allocates);\n"
+        "  copy path = the filter with a lens that covers no pixel (R = 0.5 px, centre between "
+        "pixels): its copy of the slice, range caches and pipeline, no resampling.\n\n";
+
+  const auto cellKey = [](const RadialCell& c)
+  { return Pad(c.Type, 8, true) + Pad(SizeLabel(c.N), 10, true) + Pad(ThreadLabel(c.Threads), 7, true); };
+  {
+    const std::string head = Pad("type", 8, true) + Pad("size", 10, true) + Pad("thr", 7, true) +
+      "|" + Pad("memcpy", 22) + Pad("memcpy T", 22) + Pad("ExtractVOI", 24) + Pad("DeepCopy", 24) +
+      Pad("copy path", 22) + Pad("Thesis TPS", 26);
+    os << "Copies of the slice and the filter's fixed costs (ms per move)\n";
+    os << head << "\n" << std::string(head.size(), '-') << "\n";
+    for (const RadialCell& c : r.Cells)
+    {
+      os << cellKey(c) << "|" << Pad(SpreadText(c.Memcpy), 22) << Pad(SpreadText(c.MemcpyThreads), 22)
+         << Pad(SpreadText(c.ExtractVOI), 24) << Pad(SpreadText(c.DeepCopy), 24)
+         << Pad(SpreadText(c.CopyPath), 22) << Pad(SpreadText(c.Thesis), 26) << "\n";
+    }
+    os << "\n";
+  }
+  {
+    os << "Radial lens moves: ms per move and ratios of the medians. copy = the faster of memcpy "
+          "and memcpy T (the floor); area = the lens-area work alone (see below);\n"
+          "  disc px = pixels resampled per move (mean); move - path = the move minus the "
+          "filter's copy path (the lens-area work inside the filter)\n";
+    const std::string head = Pad("type", 8, true) + Pad("size", 10, true) + Pad("thr", 7, true) +
+      Pad("profile", 14, true) + "|" + Pad("move", 22) + Pad("/copy", 7) + Pad("/memcpy", 9) +
+      Pad("/memcpyT", 9) + Pad("/VOI", 7) + Pad("/Deep", 7) + Pad("/path", 7) + Pad("TPS/", 7) +
+      " |" + Pad("area", 22) + Pad("disc px", 9) + Pad("ns/px", 7) + Pad("move-path", 11);
+    os << head << "\n" << std::string(head.size(), '-') << "\n";
+    for (int p : o.Profiles)
+    {
+      for (const RadialCell& c : r.Cells)
+      {
+        const Spread& m = c.Move.at(p);
+        const Spread& a = c.Area.at(p);
+        const double copy = std::min(c.Memcpy.Median, c.MemcpyThreads.Median);
+        const double disc = c.DiscPixels.at(p);
+        os << cellKey(c) << Pad(vtkFisheyeLensConstants::GetProfileName(p), 14, true) << "|"
+           << Pad(SpreadText(m), 22) << Pad(Fmt("%.2f", m.Median / copy), 7)
+           << Pad(Fmt("%.2f", m.Median / c.Memcpy.Median), 9)
+           << Pad(Fmt("%.2f", m.Median / c.MemcpyThreads.Median), 9)
+           << Pad(Fmt("%.2f", m.Median / c.ExtractVOI.Median), 7)
+           << Pad(Fmt("%.2f", m.Median / c.DeepCopy.Median), 7)
+           << Pad(Fmt("%.2f", m.Median / c.CopyPath.Median), 7)
+           << Pad(Fmt("%.1f", c.Thesis.Median / m.Median), 7) << " |" << Pad(SpreadText(a), 22)
+           << Pad(Fmt("%.0f", disc), 9) << Pad(Fmt("%.1f", 1e6 * a.Median / disc), 7)
+           << Pad(Ms(m.Median - c.CopyPath.Median), 11) << "\n";
+      }
+    }
+    os << "  area: per move the profile set up for the new centre, then for each row of the lens'"
+          " bounding rows vtkFisheyeDisplacementGrid::ComputeSpan +\n"
+          "  vtkFisheyeSliceResampler::ResampleSpan on the filter's thread pool, as the filter does"
+          " (not the copy of the rest of the row, the range caches, the pipeline);\n"
+          "  ns/px = area / disc px\n\n";
+  }
+  {
+    os << "Radial outputs (lens at move 7: centre + (21, 14) px; hash = FNV-1a 64 of the scalars' "
+          "bytes and the cached ranges; outside = pixels at r >= R, all bit for bit the input's)\n";
+    const std::string head = Pad("profile", 14, true) + Pad("type", 9, true) + Pad("size", 11, true) +
+      Pad("hash", 18, true) + Pad("range", 22, true) + Pad("outside R", 11) + Pad("differ", 8) +
+      Pad("changed inside", 16);
+    os << head << "\n" << std::string(head.size(), '-') << "\n";
+    for (const RadialOutputCheck& c : r.Outputs)
+    {
+      os << Pad(c.Profile, 14, true) << Pad(c.Type, 9, true) << Pad(SizeLabel(c.N), 11, true)
+         << Pad(Hex(c.Hash), 18, true)
+         << Pad("[" + Fmt("%.6g", c.Range[0]) + ", " + Fmt("%.6g", c.Range[1]) + "]", 22, true)
+         << Pad(std::to_string(c.OutsidePixels), 11) << Pad(std::to_string(c.OutsideDifferent), 8)
+         << Pad(std::to_string(c.InsideChanged), 16) << "\n";
+    }
+    os << "\n";
+  }
+  {
+    os << "Issue 11 target (informational): a radial move within 1.2x of copying the slice "
+          "(copy = the faster memcpy), all threads, at 2048^2 and 4096^2\n";
+    for (const RadialCell& c : r.Cells)
+    {
+      if (c.Threads != 0 || (c.N != 2048 && c.N != 4096))
+      {
+        continue;
+      }
+      const double copy = std::min(c.Memcpy.Median, c.MemcpyThreads.Median);
+      for (int p : o.Profiles)
+      {
+        const double ratio = c.Move.at(p).Median / copy;
+        os << "  " << Pad(std::string(vtkFisheyeLensConstants::GetProfileName(p)) + " " + c.Type +
+                              " " + SizeLabel(c.N),
+                        36, true)
+           << Pad(Fmt("%.2fx", ratio) + " (" + Ms(c.Move.at(p).Median) + " / " + Ms(copy) + " ms)", 30,
+                true)
+           << (ratio <= 1.2 ? "met" : "NOT met") << "\n";
+      }
+    }
+    os << "\n";
+  }
+}
+
 } // namespace
 
 //==============================================================================
@@ -1536,7 +2324,7 @@ int main(int argc, char* argv[])
 
   // ---- Memory (first, so that the peak RSS is not polluted by the slice benchmarks) ----
   MemoryResult memory;
-  if (o.Memory)
+  if (o.Memory && o.Issue4)
   {
     progress("memory check: " + std::to_string(o.MemorySize[0]) + "x" +
       std::to_string(o.MemorySize[1]) + "x" + std::to_string(o.MemorySize[2]) + " uint16 volume");
@@ -1547,7 +2335,7 @@ int main(int argc, char* argv[])
   ResliceThreading thesisMode = ResliceThreading::MultiThreader;
   Stats calibration[2];
   const int calibrationSize = o.Sizes.front();
-  if (haveStdThread && HardwareThreads() > 1)
+  if (o.Issue4 && haveStdThread && HardwareThreads() > 1)
   {
     progress("thesis threading calibration at " + SizeLabel(calibrationSize));
     Options c = o;
@@ -1572,7 +2360,7 @@ int main(int argc, char* argv[])
   std::map<int, PixelDifference> pixelDiff;
   const char* typeNames[2] = { "float32", "uint16" };
   const int types[2] = { VTK_FLOAT, VTK_UNSIGNED_SHORT };
-  for (int n : o.Sizes)
+  for (int n : o.Issue4 ? o.Sizes : std::vector<int>())
   {
     const Lens lens(n, o.Spacing);
     std::vector<unsigned char> interior;
@@ -1614,6 +2402,12 @@ int main(int argc, char* argv[])
       pixelDiff[n] = ComparePixels(filterFirst, thesisFirst, interior);
     }
   }
+  // ---- Radial profiles (issue 11) ----
+  RadialResult radial;
+  if (o.Radial)
+  {
+    radial = RunRadial(o, progress);
+  }
   const double runSeconds = MsSince(runStart) / 1000.0;
   const std::string loadAtEnd = LoadAverage();
 
@@ -1621,8 +2415,8 @@ int main(int argc, char* argv[])
   // Report
   //============================================================================
   std::ostream& os = std::cout;
-  os << "FisheyeLens benchmark (issue 4)\n";
-  os << "===============================\n\n";
+  os << "FisheyeLens benchmark (issues 4 and 11)\n";
+  os << "======================================\n\n";
 
   // ---- Machine ----
   {
@@ -1662,6 +2456,7 @@ int main(int argc, char* argv[])
   }
 
   // ---- Set-up ----
+  if (o.Issue4)
   {
     const Lens l(o.Sizes.front(), o.Spacing);
     double o3[3];
@@ -1705,7 +2500,8 @@ int main(int argc, char* argv[])
   }
 
   // ---- Main table ----
-  bool tablePrinted = false;
+  bool tablePrinted = !o.Issue4;
+  if (o.Issue4)
   {
     os << "Lens moves (ms per move: n moves, median, min, max; thesis/filter = ratio of the "
           "medians)\n";
@@ -1753,6 +2549,7 @@ int main(int argc, char* argv[])
   }
 
   // ---- Growth ----
+  if (o.Issue4)
   {
     os << "Growth (median ms per move / pixels, in ns per pixel; (x) = relative to "
        << SizeLabel(o.Sizes.front()) << ")\n";
@@ -1790,6 +2587,7 @@ int main(int argc, char* argv[])
   }
 
   // ---- Accuracy ----
+  if (o.Issue4)
   {
     os << "Accuracy of the filter vs the exact per-pixel TPS "
           "(vtkFisheyeThinPlateSplineMapping::Map)\n"
@@ -1846,6 +2644,7 @@ int main(int argc, char* argv[])
   }
 
   // ---- Locality ----
+  if (o.Issue4)
   {
     os << "Locality of the thesis TPS lens (known flaw of the thesis method; reported, not a "
           "target here)\n"
@@ -1873,6 +2672,7 @@ int main(int argc, char* argv[])
   }
 
   // ---- LensEnabled = 0 ----
+  if (o.Issue4)
   {
     os << "LensEnabled = 0 (pass-through; SetCenter + Update per update, ms)\n";
     const std::string head = Pad("type", 8, true) + Pad("size", 10, true) + Pad("thr", 7, true) +
@@ -1930,6 +2730,7 @@ int main(int argc, char* argv[])
   }
 
   // ---- Targets of issue 4 (informational; no timing assertion) ----
+  if (o.Issue4)
   {
     os << "Issue 4 targets (informational; both cores = all threads, float32)\n";
     auto cellOf = [&](int n) -> const Cell*
@@ -1997,6 +2798,11 @@ int main(int argc, char* argv[])
         c->Disabled.Median <= 1.0);
     }
     os << "\n";
+  }
+
+  if (radial.Ran)
+  {
+    ReportRadial(o, radial, os);
   }
 
   const int errors = Messages->Errors;

@@ -6,7 +6,8 @@
  * ParaView's shipped threading (Sequential vtkSMPTools, vtkMultiThreader capped at 1).
  *
  * Usage: fisheye-profile [size (2048)] [float|uint16 (float)] [threads (0 = all)] [moves (20)]
- *                        [xy|xz|yz (xy)]
+ *                        [xy|xz|yz (xy)] [profile (0 = Thesis TPS; 1 Linear, 2 Gaussian,
+ *                        3 Sarkar-Brown)] [magnification (2)] [radius px (min(80, 0.4 size))]
  * xy: one size x size slice; xz and yz: the middle slice of a volume 4 samples thick along the
  * slice normal (so that the slice is read in place with its volume strides).
  * Prints the median, min and max ms per move (move 0, the warm-up, is not counted).
@@ -57,12 +58,18 @@ int main(int argc, char* argv[])
   const int threads = argc > 3 ? std::atoi(argv[3]) : 0;
   const int moves = argc > 4 ? std::atoi(argv[4]) : 20;
   const char* orientation = argc > 5 ? argv[5] : "xy";
+  const int profile = argc > 6 ? std::atoi(argv[6]) : 0;
+  const double magnification = argc > 7 ? std::atof(argv[7]) : 2.0;
+  const double radiusPx = argc > 8 ? std::atof(argv[8]) : std::min(80.0, 0.4 * n);
   const int normal = std::strcmp(orientation, "yz") == 0 ? 0
     : std::strcmp(orientation, "xz") == 0                ? 1
                                                          : 2;
-  if (n < 16 || moves < 1)
+  if (n < 16 || moves < 1 || profile < 0 || profile > 3 || !(magnification >= 1.0) ||
+    !(radiusPx > 0.0))
   {
-    std::fprintf(stderr, "usage: %s [size] [float|uint16] [threads] [moves] [xy|xz|yz]\n", argv[0]);
+    std::fprintf(stderr,
+      "usage: %s [size] [float|uint16] [threads] [moves] [xy|xz|yz] [profile 0-3] [magnification] [radius px]\n",
+      argv[0]);
     return EXIT_FAILURE;
   }
   vtkMultiThreader::SetGlobalMaximumNumberOfThreads(1);
@@ -85,7 +92,7 @@ int main(int argc, char* argv[])
     Fill<unsigned short>(image);
   }
 
-  const double radius = std::min(80.0, 0.4 * n) * spacing;
+  const double radius = radiusPx * spacing;
   vtkNew<vtkFisheyeSliceFilter> filter;
   filter->SetInputData(image);
   filter->SetSliceOrientation(normal == 2 ? vtkFisheyeSliceFilter::SLICE_XY
@@ -97,6 +104,8 @@ int main(int argc, char* argv[])
   filter->SetRadius(radius);
   filter->SetInnerRadius(radius * 7.0 / 8.0);
   filter->SetNumberOfThreads(threads);
+  filter->SetProfile(profile);
+  filter->SetMagnification(magnification);
 
   // In-plane centre (c0, c1) along the slice's u and v axes.
   const double origin[3] = { -1234.5, 567.25, 0.0 };
@@ -124,8 +133,8 @@ int main(int argc, char* argv[])
     }
   }
   std::sort(ms.begin(), ms.end());
-  std::printf("%dx%d %s %s threads %d: median %.3f ms, min %.3f, max %.3f (%d moves)\n", n, n,
-    orientation, isFloat ? "float32" : "uint16", threads, ms[ms.size() / 2], ms.front(), ms.back(),
-    moves);
+  std::printf("%dx%d %s %s threads %d profile %d M %g: median %.3f ms, min %.3f, max %.3f (%d moves)\n",
+    n, n, orientation, isFloat ? "float32" : "uint16", threads, profile, magnification,
+    ms[ms.size() / 2], ms.front(), ms.back(), moves);
   return EXIT_SUCCESS;
 }
