@@ -17,6 +17,7 @@
 
 #if defined(__GNUC__) && defined(__x86_64__)
 #define FISHEYE_RANGE_X86_SIMD 1
+#include <immintrin.h>
 #else
 #define FISHEYE_RANGE_X86_SIMD 0
 #endif
@@ -116,10 +117,107 @@ void SingleComponentBaseline(const T* p, vtkIdType count, vtkIdType stride, T ou
 }
 
 #if FISHEYE_RANGE_X86_SIMD
+// AVX2 minimum and maximum of 4 doubles or 8 floats (the operand order of Lower / Higher: a NaN
+// value never replaces an extreme, and of equal values, zeros of either sign, the extreme stays).
+__attribute__((target("avx2"))) inline __m256 Min(__m256 value, __m256 extreme)
+{
+  return _mm256_min_ps(value, extreme);
+}
+__attribute__((target("avx2"))) inline __m256 Max(__m256 value, __m256 extreme)
+{
+  return _mm256_max_ps(value, extreme);
+}
+__attribute__((target("avx2"))) inline __m256d Min(__m256d value, __m256d extreme)
+{
+  return _mm256_min_pd(value, extreme);
+}
+__attribute__((target("avx2"))) inline __m256d Max(__m256d value, __m256d extreme)
+{
+  return _mm256_max_pd(value, extreme);
+}
+
+template <typename T>
+struct Vector256;
+template <>
+struct Vector256<float>
+{
+  using Type = __m256;
+  __attribute__((target("avx2"))) static Type Set1(float v) { return _mm256_set1_ps(v); }
+  __attribute__((target("avx2"))) static Type Load(const float* p) { return _mm256_loadu_ps(p); }
+  __attribute__((target("avx2"))) static void Store(float* p, Type v) { _mm256_storeu_ps(p, v); }
+};
+template <>
+struct Vector256<double>
+{
+  using Type = __m256d;
+  __attribute__((target("avx2"))) static Type Set1(double v) { return _mm256_set1_pd(v); }
+  __attribute__((target("avx2"))) static Type Load(const double* p) { return _mm256_loadu_pd(p); }
+  __attribute__((target("avx2"))) static void Store(double* p, Type v) { _mm256_storeu_pd(p, v); }
+};
+
+// SingleComponent for contiguous float or double values at the price of one minimum and one
+// maximum per value: the finite extremes differ from the extremes only when the values hold an
+// infinity, and then the minimum is -inf or the maximum +inf (nothing else compares beyond
+// them); only then are the values gathered again with SingleComponent's finite tests. The
+// lanes (64 bytes: two registers, lane l in register l / k at position l % k), the tail on lane
+// 0 and the final fold are SingleComponent's, in its order, so the results are its own bit for
+// bit (zeros' signs included). Written with intrinsics: GCC 12 does not vectorise the minimum /
+// maximum-only form of SingleComponent's lanes.
+template <typename T>
+__attribute__((target("avx2"))) void FloatingAVX2(const T* p, vtkIdType count, T out[4])
+{
+  using V = Vector256<T>;
+  constexpr int width = static_cast<int>(32 / sizeof(T));
+  constexpr int lanes = 2 * width;
+  typename V::Type lo0 = V::Set1(vtkTypeTraits<T>::Max()), lo1 = lo0;
+  typename V::Type hi0 = V::Set1(vtkTypeTraits<T>::Min()), hi1 = hi0;
+  vtkIdType i = 0;
+  for (; i + lanes <= count; i += lanes)
+  {
+    const typename V::Type v0 = V::Load(p + i);
+    const typename V::Type v1 = V::Load(p + i + width);
+    lo0 = Min(v0, lo0);
+    lo1 = Min(v1, lo1);
+    hi0 = Max(v0, hi0);
+    hi1 = Max(v1, hi1);
+  }
+  T lo[lanes], hi[lanes];
+  V::Store(lo, lo0);
+  V::Store(lo + width, lo1);
+  V::Store(hi, hi0);
+  V::Store(hi + width, hi1);
+  for (; i < count; ++i)
+  {
+    lo[0] = Lower(lo[0], p[i]);
+    hi[0] = Higher(hi[0], p[i]);
+  }
+  for (int l = 1; l < lanes; ++l)
+  {
+    lo[0] = Lower(lo[0], lo[l]);
+    hi[0] = Higher(hi[0], hi[l]);
+  }
+  const T inf = std::numeric_limits<T>::infinity();
+  if (lo[0] == -inf || hi[0] == inf)
+  {
+    SingleComponent(p, count, 1, out);
+    return;
+  }
+  out[0] = out[2] = lo[0];
+  out[1] = out[3] = hi[0];
+}
+
 template <typename T>
 __attribute__((target("avx2"))) void SingleComponentAVX2(
   const T* p, vtkIdType count, vtkIdType stride, T out[4])
 {
+  if constexpr (std::is_same<T, float>::value || std::is_same<T, double>::value)
+  {
+    if (stride == 1)
+    {
+      FloatingAVX2(p, count, out);
+      return;
+    }
+  }
   SingleComponent(p, count, stride, out);
 }
 #endif
