@@ -362,6 +362,26 @@ void vtkFisheyeArrayRange::AddTuples(const void* values, vtkIdType count, vtkIdT
 }
 
 //------------------------------------------------------------------------------
+void vtkFisheyeArrayRange::AddExtremes(vtkIdType count, const double extremes[4])
+{
+  if (!this->Valid || count <= 0)
+  {
+    return;
+  }
+  if (this->Components != 1)
+  {
+    this->Valid = false;
+    return;
+  }
+  // As vtkFisheyeArrayRangeAdd<T>::Fold() folds AddTuples()' extremes.
+  this->Tuples += count;
+  this->Ranges[0] = Lower(this->Ranges[0], extremes[0]);
+  this->Ranges[1] = Higher(this->Ranges[1], extremes[1]);
+  this->FiniteRanges[0] = Lower(this->FiniteRanges[0], extremes[2]);
+  this->FiniteRanges[1] = Higher(this->FiniteRanges[1], extremes[3]);
+}
+
+//------------------------------------------------------------------------------
 void vtkFisheyeArrayRange::Merge(const vtkFisheyeArrayRange& other)
 {
   if (other.DataType != this->DataType || other.Components != this->Components)

@@ -62,6 +62,16 @@ public:
   void AddTuples(const void* values, vtkIdType count, vtkIdType stride);
 
   /**
+   * Add `count` values of a one-component accumulator whose extremes the caller found itself:
+   * extremes = (minimum, maximum, finite minimum, finite maximum) of the values in the data
+   * type, converted to double, exactly as AddTuples() would find them (a NaN never an extreme,
+   * the finite ones without infinities; no such value: the type's Max() and Min()). For a
+   * writer that gathers the extremes while it writes the values (vtkFisheyeSliceResampler).
+   * More than one component makes the accumulator invalid.
+   */
+  void AddExtremes(vtkIdType count, const double extremes[4]);
+
+  /**
    * Add another accumulator's values (same type and components; else this becomes invalid).
    */
   void Merge(const vtkFisheyeArrayRange& other);

@@ -805,13 +805,8 @@ bool vtkFisheyeSliceFilter::WarpSlices(UpdateState& u)
             u.Grid.ComputeSpan(j, positions.data(), first, last);
             for (size_t job = 0; job < jobs.size(); ++job)
             {
-              jobs[job].CopySpan(j, 0, first);
-              jobs[job].ResampleSpan(j, first, last, positions.data());
-              jobs[job].CopySpan(j, std::max(first, last), nu);
-              if (!u.SliceInVolumeMode)
-              {
-                jobs[job].AddRowToRange(j, blockRanges[jobArray[job]]);
-              }
+              jobs[job].WriteRow(j, first, last, positions.data(),
+                u.SliceInVolumeMode ? nullptr : &blockRanges[jobArray[job]]);
             }
           }
           const std::lock_guard<std::mutex> lock(rangesMutex);

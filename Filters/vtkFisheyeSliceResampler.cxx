@@ -3,6 +3,7 @@
 #include "vtkDataArray.h"
 #include "vtkFisheyeArrayRange.h"
 #include "vtkFisheyeSimd.h"
+#include "vtkTypeTraits.h"
 
 #include <algorithm>
 #include <cmath>
@@ -545,6 +546,204 @@ void CopyColumns(const vtkFisheyeSliceResampler& r, int row, int first, int last
   }
 }
 
+#if FISHEYE_RESAMPLER_X86_SIMD
+//------------------------------------------------------------------------------
+// WriteRow() fused for one component along unit u strides: the copied columns' extremes are
+// gathered while they are copied (AVX2, four registers of accumulators), the resampled ones' from
+// the output just written. Minimum and maximum are those of VTK's range (vtkFisheyeArrayRange:
+// a NaN never replaces an extreme; _mm256_min_ps(v, e) = v < e ? v : e), but gathered in another
+// order than vtkFisheyeArrayRange's lanes, which for floating types may only change the sign of
+// a zero extreme; and the finite extremes equal them unless an extreme is infinite. A floating
+// row whose extremes are zero or infinite is therefore added with vtkFisheyeArrayRange's own
+// pass (AddTuples()); any other row with the extremes found here (AddExtremes()): the same bits.
+template <typename T>
+struct MinMax256;
+
+template <>
+struct MinMax256<float>
+{
+  using V = __m256;
+  __attribute__((target("avx2"))) static V Set1(float v) { return _mm256_set1_ps(v); }
+  __attribute__((target("avx2"))) static V Load(const float* p) { return _mm256_loadu_ps(p); }
+  __attribute__((target("avx2"))) static void Store(float* p, V v) { _mm256_storeu_ps(p, v); }
+  __attribute__((target("avx2"))) static V Min(V v, V e) { return _mm256_min_ps(v, e); }
+  __attribute__((target("avx2"))) static V Max(V v, V e) { return _mm256_max_ps(v, e); }
+};
+
+template <>
+struct MinMax256<double>
+{
+  using V = __m256d;
+  __attribute__((target("avx2"))) static V Set1(double v) { return _mm256_set1_pd(v); }
+  __attribute__((target("avx2"))) static V Load(const double* p) { return _mm256_loadu_pd(p); }
+  __attribute__((target("avx2"))) static void Store(double* p, V v) { _mm256_storeu_pd(p, v); }
+  __attribute__((target("avx2"))) static V Min(V v, V e) { return _mm256_min_pd(v, e); }
+  __attribute__((target("avx2"))) static V Max(V v, V e) { return _mm256_max_pd(v, e); }
+};
+
+// The integer types AVX2 has minimum and maximum instructions for.
+#define FISHEYE_MINMAX256_INT(T, set1, suffix)                                                  \
+  template <>                                                                                  \
+  struct MinMax256<T>                                                                          \
+  {                                                                                            \
+    using V = __m256i;                                                                         \
+    __attribute__((target("avx2"))) static V Set1(T v) { return set1(v); }                     \
+    __attribute__((target("avx2"))) static V Load(const T* p)                                  \
+    {                                                                                          \
+      return _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p));                          \
+    }                                                                                          \
+    __attribute__((target("avx2"))) static void Store(T* p, V v)                               \
+    {                                                                                          \
+      _mm256_storeu_si256(reinterpret_cast<__m256i*>(p), v);                                   \
+    }                                                                                          \
+    __attribute__((target("avx2"))) static V Min(V v, V e) { return _mm256_min_##suffix(v, e); } \
+    __attribute__((target("avx2"))) static V Max(V v, V e) { return _mm256_max_##suffix(v, e); } \
+  }
+FISHEYE_MINMAX256_INT(signed char, _mm256_set1_epi8, epi8);
+FISHEYE_MINMAX256_INT(char, _mm256_set1_epi8, epi8); // VTK_CHAR: signed on x86-64
+FISHEYE_MINMAX256_INT(unsigned char, _mm256_set1_epi8, epu8);
+FISHEYE_MINMAX256_INT(short, _mm256_set1_epi16, epi16);
+FISHEYE_MINMAX256_INT(unsigned short, _mm256_set1_epi16, epu16);
+FISHEYE_MINMAX256_INT(int, _mm256_set1_epi32, epi32);
+FISHEYE_MINMAX256_INT(unsigned int, _mm256_set1_epi32, epu32);
+#undef FISHEYE_MINMAX256_INT
+
+template <typename T>
+inline T LowerValue(T extreme, T value)
+{
+  return value < extreme ? value : extreme;
+}
+
+template <typename T>
+inline T HigherValue(T extreme, T value)
+{
+  return value > extreme ? value : extreme;
+}
+
+// Extremes of in[0, n) folded into lo and hi; with Copy, in[0, n) copied to out as well.
+template <typename T, bool Copy>
+__attribute__((target("avx2"))) inline void GatherExtremes(
+  const T* in, T* out, int n, T& lo, T& hi)
+{
+  using M = MinMax256<T>;
+  constexpr int width = static_cast<int>(32 / sizeof(T));
+  int k = 0;
+  if (n >= width)
+  {
+    typename M::V lo0 = M::Set1(lo), lo1 = lo0, lo2 = lo0, lo3 = lo0;
+    typename M::V hi0 = M::Set1(hi), hi1 = hi0, hi2 = hi0, hi3 = hi0;
+    for (; k + 4 * width <= n; k += 4 * width)
+    {
+      const typename M::V v0 = M::Load(in + k);
+      const typename M::V v1 = M::Load(in + k + width);
+      const typename M::V v2 = M::Load(in + k + 2 * width);
+      const typename M::V v3 = M::Load(in + k + 3 * width);
+      if (Copy)
+      {
+        M::Store(out + k, v0);
+        M::Store(out + k + width, v1);
+        M::Store(out + k + 2 * width, v2);
+        M::Store(out + k + 3 * width, v3);
+      }
+      lo0 = M::Min(v0, lo0);
+      lo1 = M::Min(v1, lo1);
+      lo2 = M::Min(v2, lo2);
+      lo3 = M::Min(v3, lo3);
+      hi0 = M::Max(v0, hi0);
+      hi1 = M::Max(v1, hi1);
+      hi2 = M::Max(v2, hi2);
+      hi3 = M::Max(v3, hi3);
+    }
+    for (; k + width <= n; k += width)
+    {
+      const typename M::V v0 = M::Load(in + k);
+      if (Copy)
+      {
+        M::Store(out + k, v0);
+      }
+      lo0 = M::Min(v0, lo0);
+      hi0 = M::Max(v0, hi0);
+    }
+    lo0 = M::Min(M::Min(lo0, lo1), M::Min(lo2, lo3));
+    hi0 = M::Max(M::Max(hi0, hi1), M::Max(hi2, hi3));
+    alignas(32) T l[width], h[width];
+    M::Store(l, lo0);
+    M::Store(h, hi0);
+    for (int i = 0; i < width; ++i)
+    {
+      lo = LowerValue(lo, l[i]);
+      hi = HigherValue(hi, h[i]);
+    }
+  }
+  if (Copy && k < n)
+  {
+    std::memcpy(out + k, in + k, static_cast<size_t>(n - k) * sizeof(T)); // bits as they are
+  }
+  for (; k < n; ++k)
+  {
+    lo = LowerValue(lo, in[k]);
+    hi = HigherValue(hi, in[k]);
+  }
+}
+
+template <typename T>
+__attribute__((target("avx2"))) void FusedWriteRow(const vtkFisheyeSliceResampler& r, int row,
+  int first, int last, const float* positions, vtkFisheyeArrayRange* range)
+{
+  const RawAccess<T> a = vtkFisheyeSliceResamplerAccess::Raw<T>(r);
+  const vtkFisheyeSliceResampler::Slice& s = vtkFisheyeSliceResamplerAccess::In(r);
+  const vtkFisheyeSliceResampler::Slice& o = vtkFisheyeSliceResamplerAccess::Out(r);
+  const int nu = s.NumberOfU;
+  const T* in = a.In + s.Offset + row * s.StrideV;
+  T* out = a.Out + o.Offset + row * o.StrideV;
+  if (!range)
+  {
+    std::memcpy(out, in, static_cast<size_t>(first) * sizeof(T));
+    r.ResampleSpan(row, first, last, positions);
+    std::memcpy(out + last, in + last, static_cast<size_t>(nu - last) * sizeof(T));
+    return;
+  }
+  T lo = vtkTypeTraits<T>::Max();
+  T hi = vtkTypeTraits<T>::Min();
+  GatherExtremes<T, true>(in, out, first, lo, hi);
+  r.ResampleSpan(row, first, last, positions);
+  GatherExtremes<T, false>(out + first, nullptr, last - first, lo, hi);
+  GatherExtremes<T, true>(in + last, out + last, nu - last, lo, hi);
+  if (std::numeric_limits<T>::has_infinity &&
+    (lo == T(0) || hi == T(0) || std::isinf(lo) || std::isinf(hi)))
+  {
+    r.AddRowToRange(row, *range);
+    return;
+  }
+  const double extremes[4] = { static_cast<double>(lo), static_cast<double>(hi),
+    static_cast<double>(lo), static_cast<double>(hi) };
+  range->AddExtremes(nu, extremes);
+}
+#endif
+
+// The fused WriteRow() for this slice pair, or nullptr (then WriteRow() makes the separate calls).
+template <typename T>
+vtkFisheyeSliceResampler::WriteFunction FusedWriteFunction(int components,
+  const vtkFisheyeSliceResampler::Slice& s, const vtkFisheyeSliceResampler::Slice& o)
+{
+#if FISHEYE_RESAMPLER_X86_SIMD
+  constexpr bool supported = std::is_same<T, float>::value || std::is_same<T, double>::value ||
+    (std::is_integral<T>::value && sizeof(T) <= 4);
+  if constexpr (supported)
+  {
+    if (components == 1 && s.StrideU == 1 && o.StrideU == 1 &&
+      vtkFisheyeSimd::GetLevel() >= vtkFisheyeSimd::AVX2)
+    {
+      return &FusedWriteRow<T>;
+    }
+  }
+#endif
+  (void)components;
+  (void)s;
+  (void)o;
+  return nullptr;
+}
+
 template <typename T>
 vtkFisheyeSliceResampler::RowFunction TypedRowFunction(int mode, int components,
   const vtkFisheyeSliceResampler::Slice& s, const vtkFisheyeSliceResampler::Slice& o)
@@ -577,6 +776,7 @@ bool vtkFisheyeSliceResampler::Prepare(vtkDataArray* input, const Slice& inputSl
   { return s.Offset + (s.NumberOfU - 1) * s.StrideU + (s.NumberOfV - 1) * s.StrideV; };
   this->Typed = nullptr;
   this->TypedCopy = nullptr;
+  this->TypedWrite = nullptr;
   if (!input || !output || inputSlice.NumberOfU <= 0 || inputSlice.NumberOfV <= 0 ||
     outputSlice.NumberOfU != inputSlice.NumberOfU ||
     outputSlice.NumberOfV != inputSlice.NumberOfV ||
@@ -601,7 +801,9 @@ bool vtkFisheyeSliceResampler::Prepare(vtkDataArray* input, const Slice& inputSl
     {
       vtkTemplateMacro(this->Typed = TypedRowFunction<VTK_TT>(
                          interpolation, this->Components, inputSlice, outputSlice);
-                       this->TypedCopy = &CopyColumns<VTK_TT>);
+                       this->TypedCopy = &CopyColumns<VTK_TT>;
+                       this->TypedWrite = FusedWriteFunction<VTK_TT>(
+                         this->Components, inputSlice, outputSlice));
       default:
         break;
     }
@@ -670,4 +872,23 @@ void vtkFisheyeSliceResampler::AddRowToRange(int row, vtkFisheyeArrayRange& rang
   range.AddTuples(
     static_cast<const char*>(this->OutPointer) + first * this->Components * valueBytes,
     this->Out.NumberOfU, this->Out.StrideU * this->Components);
+}
+
+//------------------------------------------------------------------------------
+void vtkFisheyeSliceResampler::WriteRow(
+  int row, int first, int last, const float* positions, vtkFisheyeArrayRange* range) const
+{
+  last = std::max(first, last);
+  if (this->TypedWrite)
+  {
+    this->TypedWrite(*this, row, first, last, positions, range);
+    return;
+  }
+  this->CopySpan(row, 0, first);
+  this->ResampleSpan(row, first, last, positions);
+  this->CopySpan(row, last, this->In.NumberOfU);
+  if (range)
+  {
+    this->AddRowToRange(row, *range);
+  }
 }

@@ -82,12 +82,24 @@ public:
   void AddRowToRange(int row, vtkFisheyeArrayRange& range) const;
 
   /**
+   * Write output row `row` as a lens with the row span [first, last) has it: those samples
+   * resampled from their positions (ResampleSpan()), the others copied (CopySpan()), and, when
+   * `range` is given, the row's values added to it (AddRowToRange()): the same output and the
+   * same range as those calls, bit for bit. For one component along unit u strides (AVX2) the
+   * copies gather the row's extremes while they copy, instead of a second pass over the row.
+   */
+  void WriteRow(int row, int first, int last, const float* positions,
+    vtkFisheyeArrayRange* range) const;
+
+  /**
    * Whether ResampleRow() may run on different rows concurrently (typed AOS path).
    */
   bool IsThreadSafe() const { return this->Typed != nullptr; }
 
   using RowFunction = void (*)(const vtkFisheyeSliceResampler&, int, int, int, const float*);
   using CopyFunction = void (*)(const vtkFisheyeSliceResampler&, int, int, int);
+  using WriteFunction = void (*)(
+    const vtkFisheyeSliceResampler&, int, int, int, const float*, vtkFisheyeArrayRange*);
 
 private:
   vtkDataArray* Input = nullptr;
@@ -100,6 +112,7 @@ private:
   void* OutPointer = nullptr;
   RowFunction Typed = nullptr;
   CopyFunction TypedCopy = nullptr;
+  WriteFunction TypedWrite = nullptr; // WriteRow() fused, or null (then the separate calls)
 
   friend struct vtkFisheyeSliceResamplerAccess;
 };
