@@ -479,6 +479,10 @@ __attribute__((target("avx2"))) void LinearRowAVX2(
     const __m256 v1 = _mm256_add_ps(v01, _mm256_mul_ps(fx, _mm256_sub_ps(v11, v01)));
     StoreSamples(g.Out + col, _mm256_add_ps(v0, _mm256_mul_ps(fy, _mm256_sub_ps(v1, v0))));
   }
+  // Clean upper register halves before the scalar tail and the caller's code: GCC 12 emits no
+  // vzeroupper here, and legacy-SSE code after it (the tail, the radial profiles' Map() of the
+  // next row) then ran about 4 times slower on the machines measured.
+  _mm256_zeroupper();
   LinearScalarColumns<T>(g, positions, col, last);
 }
 
