@@ -11,13 +11,15 @@ N x 3 x N volume, for each size N and type (uint16, float32); ms per step, media
   slice     ParaView's own slice change: the volume shown as Slice (XZ Plane), its Slice
             property changed (0, 1, 2, 1, ...) + Render;
   camera    camera-only re-render: the lens output shown, the camera panned by half a pixel;
-  lens      a lens move: FisheyeSliceFilter's Center changed by a few pixels + Render;
+  lens      a lens move: FisheyeSliceFilter's Center changed by a few pixels + Render, for each
+            lens Profile of --profiles (Thesis TPS, Linear, Gaussian, Sarkar-Brown; Magnification
+            --magnification), each its own filter and Slice representation;
   update    the same move with UpdatePipeline() only (no Render; the view renders untimed
             between moves), to tell the pipeline's share from the rendering's;
-and the ratios lens / slice and lens / camera. The Orthographic Slice View (OutputMode "Slice in
-Volume", a --osv-size volume): a lens move + Render against the view's own SlicePosition change
-+ Render. Memory: RSS growth over --memory-moves lens moves + Render (Render View, a
---memory-size slice).
+and the ratios lens / slice, lens / camera and (radial profiles) Thesis TPS lens / lens. The
+Orthographic Slice View (OutputMode "Slice in Volume", a --osv-size volume): a lens move + Render
+per profile against the view's own SlicePosition change + Render. Memory: RSS growth over
+--memory-moves lens moves + Render (Render View, a --memory-size slice, --memory-profile).
 
 Prints Markdown tables on stdout and "RESULT: OK" last when every step produced the expected
 output (the lens output's extent and scalars); there are no timing assertions.
@@ -38,6 +40,7 @@ from vtkmodules.vtkCommonDataModel import vtkImageData
 
 _failures = []
 STEPS = ("slice", "camera", "lens", "update")
+PROFILES = ("Thesis TPS", "Linear", "Gaussian", "Sarkar-Brown")
 
 
 def check(condition, message):
@@ -131,11 +134,25 @@ def lens_output_ok(lens, extent, label):
                  (label, image.GetExtent() if image else None, extent))
 
 
-def show_lens(FisheyeSliceFilter, volume, view, center):
+def set_profile(lens, profile, magnification):
+    """Profile and Magnification of a lens, checked on the filter itself (the plugin's classes
+    are not Python-wrapped: its PrintSelf)."""
+    lens.Profile = profile
+    lens.Magnification = magnification
+    lens.UpdatePipeline()
+    printed = str(lens.GetClientSideObject())
+    check("Profile: %s\n" % profile in printed and
+          "Magnification: %g\n" % magnification in printed and
+          ", %s (for the probe)" % profile in printed,  # the profile the last update warped with
+          "lens Profile %r / Magnification %g not applied to the filter" % (profile, magnification))
+
+
+def show_lens(FisheyeSliceFilter, volume, view, center, profile="Thesis TPS", magnification=2.0):
     """The lens on the middle XZ slice (index 1) of an N x 3 x N volume, shown as Slice."""
     lens = FisheyeSliceFilter(Input=volume, SliceOrientation="XZ")
     lens.SliceIndex = 1
     lens.Center = center
+    set_profile(lens, profile, magnification)
     display = simple.Show(lens, view)
     display.SetRepresentationType("Slice")
     color_fixed(display, view)
@@ -167,26 +184,32 @@ def time_interleaved(steps, moves, rounds, prepare, after_step=None, after_round
     return samples
 
 
-def render_view_case(view, n, dtype, moves, rounds, FisheyeSliceFilter, steps=STEPS):
-    """One size and type in the Render View: dict of medians (ms; NaN for steps not run).
+def render_view_case(view, n, dtype, moves, rounds, FisheyeSliceFilter, steps=STEPS,
+                     profiles=("Thesis TPS",), magnification=2.0):
+    """One size and type in the Render View: dict of medians (ms; NaN for steps not run), keys
+    "slice", "camera" and ("lens", profile), ("update", profile) for each profile.
 
-    The steps are timed in `rounds` interleaved rounds (slice change, camera, lens move, lens
-    update, then again), each with one untimed warm-up step, so that a change of the machine's
-    load during the run weighs on every column alike."""
+    The steps are timed in `rounds` interleaved rounds (slice change, camera, then per profile a
+    lens move and a lens update, then again), each with one untimed warm-up step, so that a
+    change of the machine's load during the run weighs on every column alike. Each profile has
+    its own filter and representation (as a user would switch between two lenses shown)."""
     log("render view: %d x 3 x %d %s" % (n, n, dtype))
     volume = producer(make_volume(n, 3, n, dtype))
     center = [0.5 * (n - 1), 1.0, 0.5 * (n - 1)]
     extent = [0, n - 1, 1, 1, 0, n - 1]
 
-    # The volume shown as Slice (ParaView's own slice change) and the lens shown as Slice; one of
-    # the two is visible at a time.
+    # The volume shown as Slice (ParaView's own slice change) and each lens shown as Slice; one
+    # of them is visible at a time.
     shown = simple.Show(volume, view)
     shown.SetRepresentationType("Slice")
     shown.SliceMode = "XZ Plane"
     shown.Slice = 1
     color_fixed(shown, view)
-    lens = show_lens(FisheyeSliceFilter, volume, view, center)
-    simple.Hide(lens, view)
+    lenses = {}
+    for profile in profiles:
+        lenses[profile] = show_lens(FisheyeSliceFilter, volume, view, center, profile,
+                                    magnification)
+        simple.Hide(lenses[profile], view)
     set_camera_xz(view, center, 0.5 * n)
     camera = view.GetActiveCamera()
     half_pixel = 0.5 * (2.0 * view.CameraParallelScale) / view.ViewSize[1]
@@ -205,43 +228,64 @@ def render_view_case(view, n, dtype, moves, rounds, FisheyeSliceFilter, steps=ST
 
     offsets = lens_offsets(moves + rounds)
 
-    def lens_step(k):
-        du, dv = offsets[k % len(offsets)]
-        lens.Center = [center[0] + du, center[1], center[2] + dv]
-        simple.Render(view)
+    def lens_step_of(lens):
+        def lens_step(k):
+            du, dv = offsets[k % len(offsets)]
+            lens.Center = [center[0] + du, center[1], center[2] + dv]
+            simple.Render(view)
+        return lens_step
 
-    def update_step(k):
-        du, dv = offsets[k % len(offsets)]
-        lens.Center = [center[0] + du, center[1], center[2] + dv]
-        lens.UpdatePipeline()
+    def update_step_of(lens):
+        def update_step(k):
+            du, dv = offsets[k % len(offsets)]
+            lens.Center = [center[0] + du, center[1], center[2] + dv]
+            lens.UpdatePipeline()
+        return update_step
+
+    def lens_of(key):
+        """The lens a step shows: its own profile's, or (camera) the first profile's."""
+        return lenses[key[1]] if isinstance(key, tuple) else lenses[profiles[0]]
 
     def prepare(key):
         on_volume = key == "slice"
         simple.Show(volume, view) if on_volume else simple.Hide(volume, view)
-        simple.Hide(lens, view) if on_volume else simple.Show(lens, view)
+        visible = None if on_volume else lens_of(key)
+        for lens in lenses.values():
+            simple.Show(lens, view) if lens is visible else simple.Hide(lens, view)
         simple.Render(view)
 
     def after_step(key):
-        if key == "update":
+        if isinstance(key, tuple) and key[0] == "update":
             simple.Render(view)  # untimed: the view follows, as it would
 
     def after_round(r):
         if "lens" in steps or "update" in steps:
-            lens_output_ok(lens, extent, "%d %s round %d" % (n, dtype, r))
+            for profile, lens in lenses.items():
+                lens_output_ok(lens, extent, "%d %s %s round %d" % (n, dtype, profile, r))
 
-    chosen = [(key, step) for key, step in (("slice", slice_step), ("camera", camera_step),
-                                            ("lens", lens_step), ("update", update_step))
+    chosen = [(key, step) for key, step in (("slice", slice_step), ("camera", camera_step))
               if key in steps]
+    for profile in profiles:
+        if "lens" in steps:
+            chosen.append((("lens", profile), lens_step_of(lenses[profile])))
+        if "update" in steps:
+            chosen.append((("update", profile), update_step_of(lenses[profile])))
     samples = time_interleaved(chosen, moves, rounds, prepare, after_step, after_round)
 
-    simple.Delete(lens)
+    for lens in lenses.values():
+        simple.Delete(lens)
     simple.Delete(volume)
-    return {key: median_ms(samples.get(key, [])) for key in STEPS}
+    result = {key: median_ms(samples.get(key, [])) for key in ("slice", "camera")}
+    for profile in profiles:
+        for key in ("lens", "update"):
+            result[(key, profile)] = median_ms(samples.get((key, profile), []))
+    return result
 
 
-def osv_case(size, moves, rounds, FisheyeSliceFilter):
-    """The Orthographic Slice View: lens move vs the view's own SlicePosition change (in
-    interleaved rounds, as render_view_case)."""
+def osv_case(size, moves, rounds, FisheyeSliceFilter, profiles=("Thesis TPS",), magnification=2.0):
+    """The Orthographic Slice View: lens move (per profile, its own filter) vs the view's own
+    SlicePosition change (in interleaved rounds, as render_view_case). Keys "slice" and
+    ("lens", profile)."""
     nx, ny, nz = size
     log("orthographic slice view: %d x %d x %d uint16" % (nx, ny, nz))
     view = simple.CreateView("OrthographicSliceView")
@@ -253,12 +297,17 @@ def osv_case(size, moves, rounds, FisheyeSliceFilter):
 
     shown = simple.Show(volume, view)
     color_fixed(shown, view)
-    lens = FisheyeSliceFilter(Input=volume, SliceOrientation="XZ", OutputMode="Slice in Volume")
-    lens.SliceIndex = j
-    lens.Center = center
-    display = simple.Show(lens, view)
-    color_fixed(display, view)
-    simple.Hide(lens, view)
+    lenses = {}
+    for profile in profiles:
+        lens = FisheyeSliceFilter(Input=volume, SliceOrientation="XZ",
+                                  OutputMode="Slice in Volume")
+        lens.SliceIndex = j
+        lens.Center = center
+        set_profile(lens, profile, magnification)
+        display = simple.Show(lens, view)
+        color_fixed(display, view)
+        simple.Hide(lens, view)
+        lenses[profile] = lens
     view.SlicePosition = center
     simple.Render(view)
     offsets = lens_offsets(moves + rounds)
@@ -267,34 +316,41 @@ def osv_case(size, moves, rounds, FisheyeSliceFilter):
         view.SlicePosition = [center[0], float(j + (0, 1, 0, -1)[k % 4]), center[2]]
         simple.Render(view)
 
-    def lens_step(k):
-        du, dv = offsets[k % len(offsets)]
-        lens.Center = [center[0] + du, center[1], center[2] + dv]
-        simple.Render(view)
+    def lens_step_of(lens):
+        def lens_step(k):
+            du, dv = offsets[k % len(offsets)]
+            lens.Center = [center[0] + du, center[1], center[2] + dv]
+            simple.Render(view)
+        return lens_step
 
     def prepare(key):
         simple.Show(volume, view) if key == "slice" else simple.Hide(volume, view)
-        simple.Hide(lens, view) if key == "slice" else simple.Show(lens, view)
+        for profile, lens in lenses.items():
+            visible = isinstance(key, tuple) and key[1] == profile
+            simple.Show(lens, view) if visible else simple.Hide(lens, view)
         view.SlicePosition = center
         simple.Render(view)
 
     def after_round(r):
-        lens_output_ok(lens, extent, "osv round %d" % r)
+        for profile, lens in lenses.items():
+            lens_output_ok(lens, extent, "osv %s round %d" % (profile, r))
 
-    samples = time_interleaved((("slice", slice_step), ("lens", lens_step)), moves, rounds,
-                               prepare, after_round=after_round)
-    simple.Delete(lens)
+    steps = [("slice", slice_step)] + [(("lens", profile), lens_step_of(lenses[profile]))
+                                       for profile in profiles]
+    samples = time_interleaved(steps, moves, rounds, prepare, after_round=after_round)
+    for lens in lenses.values():
+        simple.Delete(lens)
     simple.Delete(volume)
     simple.Delete(view)
     return {key: median_ms(value) for key, value in samples.items()}
 
 
-def memory_case(view, n, moves, FisheyeSliceFilter):
+def memory_case(view, n, moves, FisheyeSliceFilter, profile="Thesis TPS", magnification=2.0):
     """RSS before and after `moves` lens moves + Render (after 100 warm-up moves)."""
-    log("memory: %d lens moves at %d x 3 x %d uint16" % (moves, n, n))
+    log("memory: %d lens moves at %d x 3 x %d uint16 (%s)" % (moves, n, n, profile))
     volume = producer(make_volume(n, 3, n, "uint16"))
     center = [0.5 * (n - 1), 1.0, 0.5 * (n - 1)]
-    lens = show_lens(FisheyeSliceFilter, volume, view, center)
+    lens = show_lens(FisheyeSliceFilter, volume, view, center, profile, magnification)
     set_camera_xz(view, center, 0.5 * n)
     offsets = lens_offsets(20)
     warmup = min(100, moves)
@@ -313,7 +369,8 @@ def memory_case(view, n, moves, FisheyeSliceFilter):
     lens_output_ok(lens, [0, n - 1, 1, 1, 0, n - 1], "memory")
     simple.Delete(lens)
     simple.Delete(volume)
-    return {"before": before, "after": after, "moves": moves, "ms": 1000.0 * seconds / max(1, moves)}
+    return {"before": before, "after": after, "moves": moves, "ms": 1000.0 * seconds / max(1, moves),
+            "profile": profile}
 
 
 def parse_list(text, kind=str):
@@ -336,9 +393,19 @@ def main(argv=None):
     parser.add_argument("--no-memory", action="store_true", help="skip the RSS measurement")
     parser.add_argument("--steps", default=",".join(STEPS),
                         help="Render View steps to time (for profiling one): " + ",".join(STEPS))
+    parser.add_argument("--profiles", default=",".join(PROFILES),
+                        help="lens profiles to time (comma-separated): " + ", ".join(PROFILES))
+    parser.add_argument("--magnification", type=float, default=2.0,
+                        help="Magnification of the radial profiles (default 2)")
+    parser.add_argument("--memory-profile", default="Thesis TPS",
+                        help="lens profile of the RSS measurement")
     parser.add_argument("--smoke", action="store_true",
                         help="tiny sizes, 3 moves, 50 memory moves (what ctest runs)")
     args = parser.parse_args(argv)
+    profiles = parse_list(args.profiles)
+    for profile in profiles + [args.memory_profile]:
+        if profile not in PROFILES:
+            parser.error("unknown profile %r (%s)" % (profile, ", ".join(PROFILES)))
     if args.smoke:
         args.sizes, args.moves, args.rounds, args.osv_size = "64", 3, 1, "32,8,32"
         args.memory_moves, args.memory_size = 50, 64
@@ -371,36 +438,47 @@ def main(argv=None):
     for dtype in parse_list(args.types):
         for n in parse_list(args.sizes, int):
             rows.append((dtype, n, render_view_case(view, n, dtype, args.moves, args.rounds,
-                                                    FisheyeSliceFilter, parse_list(args.steps))))
+                                                    FisheyeSliceFilter, parse_list(args.steps),
+                                                    profiles, args.magnification)))
     print("ms per step, median of %d in %d interleaved rounds (Render View, Slice representation, "
-          "XZ slice of N x 3 x N):" % (args.moves, args.rounds))
+          "XZ slice of N x 3 x N; radial profiles at Magnification %g; TPS / lens = the Thesis "
+          "TPS lens move over this profile's):" % (args.moves, args.rounds, args.magnification))
     print("")
-    print("| type | N | slice change | camera only | lens move | lens update only | lens / slice | lens / camera |")
-    print("|---|---|---|---|---|---|---|---|")
+    print("| type | N | profile | slice change | camera only | lens move | lens update only | "
+          "lens / slice | lens / camera | TPS / lens |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
     for dtype, n, r in rows:
-        print("| %s | %d² | %.1f | %.1f | %.1f | %.1f | %.2f | %.2f |" %
-              (dtype, n, r["slice"], r["camera"], r["lens"], r["update"],
-               r["lens"] / r["slice"], r["lens"] / r["camera"]))
+        for profile in profiles:
+            lens, update = r[("lens", profile)], r[("update", profile)]
+            tps = r.get(("lens", "Thesis TPS"), float("nan"))
+            print("| %s | %d² | %s | %.1f | %.1f | %.1f | %.1f | %.2f | %.2f | %s |" %
+                  (dtype, n, profile, r["slice"], r["camera"], lens, update, lens / r["slice"],
+                   lens / r["camera"],
+                   "%.2f" % (tps / lens) if profile != "Thesis TPS" and tps == tps else "-"))
     print("")
 
     if not args.no_osv:
         size = parse_list(args.osv_size, int)
-        r = osv_case(size, args.moves, args.rounds, FisheyeSliceFilter)
+        r = osv_case(size, args.moves, args.rounds, FisheyeSliceFilter, profiles,
+                     args.magnification)
         print("Orthographic Slice View (uint16 %d x %d x %d, lens OutputMode Slice in Volume), "
               "ms, median of %d in %d interleaved rounds:" % (size[0], size[1], size[2], args.moves,
                                                         args.rounds))
         print("")
-        print("| slice-position change | lens move | lens / slice |")
-        print("|---|---|---|")
-        print("| %.1f | %.1f | %.2f |" % (r["slice"], r["lens"], r["lens"] / r["slice"]))
+        print("| profile | slice-position change | lens move | lens / slice |")
+        print("|---|---|---|---|")
+        for profile in profiles:
+            lens = r[("lens", profile)]
+            print("| %s | %.1f | %.1f | %.2f |" % (profile, r["slice"], lens, lens / r["slice"]))
         print("")
 
     if not args.no_memory:
-        r = memory_case(view, args.memory_size, args.memory_moves, FisheyeSliceFilter)
-        print("Memory (Render View, uint16 %d², lens move + Render): RSS %.1f MiB after 100 "
+        r = memory_case(view, args.memory_size, args.memory_moves, FisheyeSliceFilter,
+                        args.memory_profile, args.magnification)
+        print("Memory (Render View, uint16 %d², %s lens move + Render): RSS %.1f MiB after 100 "
               "warm-up moves, %.1f MiB after %d more (%+.1f MiB, %+.0f bytes per move; "
-              "%.1f ms per move)" % (args.memory_size, r["before"], r["after"], r["moves"],
-                                     r["after"] - r["before"],
+              "%.1f ms per move)" % (args.memory_size, r["profile"], r["before"], r["after"],
+                                     r["moves"], r["after"] - r["before"],
                                      (r["after"] - r["before"]) * 1048576.0 / max(1, r["moves"]),
                                      r["ms"]))
         print("")
