@@ -1120,13 +1120,8 @@ bool vtkFisheyeSliceFilter::WarpSlices(UpdateState& u)
             const int j = static_cast<int>(row) - pv0;
             for (size_t job = 0; job < jobs.size(); ++job)
             {
-              jobs[job].CopySpan(j, 0, first - pu0);
-              jobs[job].ResampleSpan(j, first - pu0, last - pu0, piecePositions);
-              jobs[job].CopySpan(j, last - pu0, pu1 - pu0);
-              if (!u.SliceInVolumeMode)
-              {
-                jobs[job].AddRowToRange(j, blockRanges[jobArray[job]]);
-              }
+              jobs[job].WriteRow(j, first - pu0, last - pu0, piecePositions,
+                u.SliceInVolumeMode ? nullptr : &blockRanges[jobArray[job]]);
             }
           }
           const std::lock_guard<std::mutex> lock(rangesMutex);
