@@ -41,6 +41,14 @@
  * give an error naming the property and the unwarped slice or volume. The input is never
  * modified.
  *
+ * Pieces (MPI ranks, streaming): the lens is planned on the whole slice (WHOLE_EXTENT, origin,
+ * spacing) and shared by RequestUpdateExtent, RequestData and the probe; the output can be
+ * produced piece by piece (CAN_PRODUCE_SUB_EXTENT), each piece giving the whole output's values
+ * there bit for bit. A piece asks upstream, as one piece, for its own extent plus the input
+ * pixels its warped pixels sample (vtkFisheyeDisplacementGrid::GetSourceExtent), if the producer
+ * can produce sub-extents (looked for through ParaView's vtkPVPostFilter), else for the whole
+ * extent. Warnings and errors are reported by piece 0 only.
+ *
  * For interactive use (ParaView re-reads every output after every update) the warped arrays
  * carry their value ranges in VTK's range caches (vtkFisheyeArrayRange: per component, finite,
  * and L2 norm, as vtkDataArray::GetRange() and GetFiniteRange() would compute them), gathered
