@@ -67,7 +67,7 @@ void vtkFisheyeRadialLensProfile::Map(
     const double du = pu - cu;
     const double dv = pv - cv;
     const double r2 = du * du + dv * dv;
-    if (r2 < this->RadiusSquared)
+    if (r2 < this->RadiusSquared && !this->IsIdentity())
     {
       const double s = this->Scale(std::sqrt(r2));
       outU[k] = cu + du * s;
@@ -88,6 +88,10 @@ void vtkFisheyeRadialLensProfile::GetRowSpan(int row, int& first, int& last) con
   const int* local = frame.GetLocalExtent();
   const int nu = frame.GetNumberOfU();
   first = last = 0;
+  if (this->IsIdentity())
+  {
+    return; // Magnification 1: nothing moves, every pixel is a copy
+  }
   const double v = frame.IndexToV(local[2] + row);
   const double dv = v - this->Parameters.CenterV;
   const double rest = this->RadiusSquared - dv * dv;

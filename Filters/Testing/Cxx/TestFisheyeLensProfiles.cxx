@@ -401,6 +401,35 @@ void CheckExactOutside()
   }
 }
 
+// Magnification 1 is the identity: the whole output is the lens-off output, bit for bit.
+void CheckMagnificationOne()
+{
+  const int ext[6] = { 0, 40, 0, 33, 0, 6 };
+  for (int type : { VTK_FLOAT, VTK_LONG_LONG, VTK_UNSIGNED_CHAR })
+  {
+    auto image = AwkwardImage(type, 1, ext);
+    for (int profile : RadialProfiles)
+    {
+      vtkNew<vtkFisheyeSliceFilter> off;
+      off->SetInputData(image);
+      off->SetLensEnabled(0);
+      off->Update();
+      vtkNew<vtkFisheyeSliceFilter> f;
+      f->SetInputData(image);
+      f->SetProfile(profile);
+      f->SetMagnification(1.0);
+      f->SetInterpolation(vtkFisheyeSliceFilter::INTERPOLATION_CUBIC);
+      f->Update();
+      int moved = -1;
+      const double* c = f->GetInputBounds();
+      const int changed = CountChangedOutside(
+        f->GetOutput(), off->GetOutput(), 0, 0.5 * (c[0] + c[1]), 0.5 * (c[2] + c[3]), 0.0, &moved);
+      Check(changed == 0, Name(profile) + " Magnification 1, " + vtkImageScalarTypeNameMacro(type) +
+          ": the lens-off output everywhere (" + std::to_string(changed) + " differ)");
+    }
+  }
+}
+
 // The CT-like phantom, XZ slice, lens on its showcase pore: outside R bit for bit unlensed.
 void CheckPhantom()
 {
@@ -604,6 +633,7 @@ int main()
   }
   CheckInvalidSettings();
   CheckExactOutside();
+  CheckMagnificationOne();
   CheckPhantom();
   CheckSourcePoints();
   CheckThesisMagnification();
