@@ -793,7 +793,7 @@ struct Lens
   double Spacing = 1.0; // world units per pixel
   double Origin[3] = { 0, 0, 0 };
   double RadiusPx = 80; // thesis default R = min(80 px, 0.4 L)
-  double InnerPx = 70;  // Ri = R * 70 / 80
+  double InnerPx = vtkFisheyeLensConstants::DefaultInnerRadiusPixels; // Ri = R * 70 / 80
   double CenterI = 0;   // lens centre at move 0, index units (the slice centre)
   double CenterJ = 0;
 
@@ -802,8 +802,9 @@ struct Lens
     , Spacing(spacing)
   {
     SliceOrigin(spacing, this->Origin);
-    this->RadiusPx = std::min(80.0, 0.4 * (n - 1));
-    this->InnerPx = this->RadiusPx * 70.0 / 80.0;
+    this->RadiusPx = std::min(vtkFisheyeLensConstants::DefaultRadiusPixels,
+      vtkFisheyeLensConstants::DefaultRadiusShortSideFraction * (n - 1));
+    this->InnerPx = this->RadiusPx * vtkFisheyeLensConstants::DefaultInnerRadiusRatio;
     this->CenterI = this->CenterJ = 0.5 * (n - 1);
   }
 

@@ -12,6 +12,7 @@
  * slice normal (so that the slice is read in place with its volume strides).
  * Prints the median, min and max ms per move (move 0, the warm-up, is not counted).
  */
+#include "vtkFisheyeLensConstants.h"
 #include "vtkFisheyeSliceFilter.h"
 #include "vtkImageData.h"
 #include "vtkMultiThreader.h"
@@ -60,7 +61,8 @@ int main(int argc, char* argv[])
   const char* orientation = argc > 5 ? argv[5] : "xy";
   const int profile = argc > 6 ? std::atoi(argv[6]) : 0;
   const double magnification = argc > 7 ? std::atof(argv[7]) : 2.0;
-  const double radiusPx = argc > 8 ? std::atof(argv[8]) : std::min(80.0, 0.4 * n);
+  const double radiusPx = argc > 8 ? std::atof(argv[8]) : std::min(vtkFisheyeLensConstants::DefaultRadiusPixels,
+      vtkFisheyeLensConstants::DefaultRadiusShortSideFraction * n);
   const int normal = std::strcmp(orientation, "yz") == 0 ? 0
     : std::strcmp(orientation, "xz") == 0                ? 1
                                                          : 2;
