@@ -172,6 +172,19 @@ bool CanProduceSubExtents(vtkInformation* info)
   return false;
 }
 
+// The input's origin and spacing from its pipeline information (defaults 0 and 1).
+void InputGeometry(vtkInformation* inInfo, double origin[3], double spacing[3])
+{
+  if (inInfo->Has(vtkDataObject::ORIGIN()))
+  {
+    inInfo->Get(vtkDataObject::ORIGIN(), origin);
+  }
+  if (inInfo->Has(vtkDataObject::SPACING()))
+  {
+    inInfo->Get(vtkDataObject::SPACING(), spacing);
+  }
+}
+
 // The unwarped output: shallow when the input holds exactly the output's extent, else cropped.
 void PassThrough(vtkImageData* input, const int outExt[6], vtkImageData* output)
 {
@@ -346,14 +359,7 @@ int vtkFisheyeSliceFilter::RequestInformation(
   {
     inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
   }
-  if (inInfo->Has(vtkDataObject::ORIGIN()))
-  {
-    inInfo->Get(vtkDataObject::ORIGIN(), origin);
-  }
-  if (inInfo->Has(vtkDataObject::SPACING()))
-  {
-    inInfo->Get(vtkDataObject::SPACING(), spacing);
-  }
+  InputGeometry(inInfo, origin, spacing);
 
   const vtkFisheyeSliceFrame frame(this->SliceOrientation, whole, origin, spacing);
   this->SliceIndexRange[0] = frame.GetFirstSlice();
@@ -491,14 +497,7 @@ void vtkFisheyeSliceFilter::RequestedInputExtent(
   std::copy(piece, piece + 6, requested);
   double origin[3] = { 0.0, 0.0, 0.0 };
   double spacing[3] = { 1.0, 1.0, 1.0 };
-  if (inInfo->Has(vtkDataObject::ORIGIN()))
-  {
-    inInfo->Get(vtkDataObject::ORIGIN(), origin);
-  }
-  if (inInfo->Has(vtkDataObject::SPACING()))
-  {
-    inInfo->Get(vtkDataObject::SPACING(), spacing);
-  }
+  InputGeometry(inInfo, origin, spacing);
   const vtkFisheyeSliceFrame frame(this->SliceOrientation, whole, origin, spacing);
   const int uAxis = frame.GetUAxis();
   const int vAxis = frame.GetVAxis();

@@ -506,12 +506,25 @@ void pqFisheyeLensPropertyWidget::lensEdited()
 //-----------------------------------------------------------------------------
 void pqFisheyeLensPropertyWidget::keepInnerRadiusInsideRadius()
 {
+  vtkSMProperty* profileProp = this->propertyGroup()->GetProperty("Profile");
+  const int profile = profileProp ? vtkSMUncheckedPropertyHelper(profileProp).GetAsInt()
+                                  : vtkFisheyeLensConstants::PROFILE_THESIS_TPS;
+  // Sarkar-Brown does not use Inner Radius; the others take at most Radius (the thesis) or a
+  // pixel less (flat tops).
+  if (profile != vtkFisheyeLensConstants::PROFILE_SARKAR_BROWN)
+  {
+    this->clampInnerRadius(profile, false);
+  }
+}
+
+//-----------------------------------------------------------------------------
+void pqFisheyeLensPropertyWidget::clampInnerRadius(int profile, bool fromBelowToo)
+{
   vtkSMProperty* radiusProp = this->propertyGroup()->GetProperty("Radius");
   vtkSMProperty* innerProp = this->propertyGroup()->GetProperty("InnerRadius");
-  vtkSMProperty* profileProp = this->propertyGroup()->GetProperty("Profile");
   double bounds[6], spacing[3];
   int extent[6];
-  if (!radiusProp || !innerProp || !profileProp || !this->inputGeometry(bounds, spacing, extent))
+  if (!radiusProp || !innerProp || !this->inputGeometry(bounds, spacing, extent))
   {
     return;
   }
@@ -521,17 +534,15 @@ void pqFisheyeLensPropertyWidget::keepInnerRadiusInsideRadius()
   const double px = std::min(spacing[u], spacing[v]);
   const double radius = vtkSMUncheckedPropertyHelper(radiusProp).GetAsDouble();
   const double inner = vtkSMUncheckedPropertyHelper(innerProp).GetAsDouble();
-  if (!(px > 0.0) || !(radius > 0.0) || !(inner > 0.0))
+  if (!(px > 0.0) || !(radius > 0.0) || !(inner > 0.0 || fromBelowToo))
   {
     return;
   }
-  // The largest Inner Radius the profile takes: Radius (thesis), a pixel less (flat tops).
   double range[2];
-  const int profile = vtkSMUncheckedPropertyHelper(profileProp).GetAsInt();
   vtkFisheyeLensSizing::GetInnerRadiusRange(profile, px, radius, range);
-  if (inner > range[1] && profile != vtkFisheyeLensConstants::PROFILE_SARKAR_BROWN)
+  if (inner > range[1] || (fromBelowToo && !(inner >= range[0])))
   {
-    vtkSMUncheckedPropertyHelper(innerProp).Set(range[1]);
+    vtkSMUncheckedPropertyHelper(innerProp).Set(std::min(std::max(inner, range[0]), range[1]));
   }
 }
 
@@ -927,30 +938,7 @@ void pqFisheyeLensPropertyWidget::profileChanged()
   }
   // A panel edit to a flat-top profile: the flat top must lie inside the lens (the thesis
   // allows Inner Radius = Radius). The pending Inner Radius goes with the Profile edit.
-  vtkSMProperty* radiusProp = this->propertyGroup()->GetProperty("Radius");
-  vtkSMProperty* innerProp = this->propertyGroup()->GetProperty("InnerRadius");
-  double bounds[6], spacing[3];
-  int extent[6];
-  if (!radiusProp || !innerProp || !this->inputGeometry(bounds, spacing, extent))
-  {
-    return;
-  }
-  int u, v, n;
-  vtkFisheyeSliceFrame::GetAxes(
-    vtkSMUncheckedPropertyHelper(this->proxy(), "SliceOrientation").GetAsInt(), u, v, n);
-  const double px = std::min(spacing[u], spacing[v]);
-  const double radius = vtkSMUncheckedPropertyHelper(radiusProp).GetAsDouble();
-  const double inner = vtkSMUncheckedPropertyHelper(innerProp).GetAsDouble();
-  if (!(px > 0.0) || !(radius > 0.0))
-  {
-    return;
-  }
-  double range[2];
-  vtkFisheyeLensSizing::GetInnerRadiusRange(profile, px, radius, range);
-  if (!(inner >= range[0] && inner <= range[1]))
-  {
-    vtkSMUncheckedPropertyHelper(innerProp).Set(std::min(std::max(inner, range[0]), range[1]));
-  }
+  this->clampInnerRadius(profile, true);
 }
 
 //-----------------------------------------------------------------------------

@@ -189,6 +189,9 @@ private:
   bool inputGeometry(double bounds[6], double spacing[3], int extent[6]) const;
   // An Inner Radius the profile cannot take with the edited Radius comes down to its largest.
   void keepInnerRadiusInsideRadius();
+  // The pending Inner Radius into the profile's range for the pending Radius (fromBelowToo:
+  // also up to its lower end; else only down to its upper end).
+  void clampInnerRadius(int profile, bool fromBelowToo);
   // Label text and tooltips of the fields from a property's XML label and documentation.
   void labelAndTooltip(vtkSMProperty* prop, QLabel* label, std::initializer_list<QWidget*> fields);
 

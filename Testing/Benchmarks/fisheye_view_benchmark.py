@@ -105,6 +105,17 @@ def lens_offsets(moves):
     return offsets
 
 
+
+def lens_mover(view, center, offsets):
+    """lens -> step(k): move that lens' Center by the k-th offset and render the view."""
+    def lens_step_of(lens):
+        def lens_step(k):
+            du, dv = offsets[k % len(offsets)]
+            lens.Center = [center[0] + du, center[1], center[2] + dv]
+            simple.Render(view)
+        return lens_step
+    return lens_step_of
+
 def set_camera_xz(view, center, half_height):
     simple.Render(view)
     camera = view.GetActiveCamera()
@@ -227,13 +238,7 @@ def render_view_case(view, n, dtype, moves, rounds, FisheyeSliceFilter, steps=ST
         simple.Render(view)
 
     offsets = lens_offsets(moves + rounds)
-
-    def lens_step_of(lens):
-        def lens_step(k):
-            du, dv = offsets[k % len(offsets)]
-            lens.Center = [center[0] + du, center[1], center[2] + dv]
-            simple.Render(view)
-        return lens_step
+    lens_step_of = lens_mover(view, center, offsets)
 
     def update_step_of(lens):
         def update_step(k):
@@ -316,12 +321,7 @@ def osv_case(size, moves, rounds, FisheyeSliceFilter, profiles=("Thesis TPS",), 
         view.SlicePosition = [center[0], float(j + (0, 1, 0, -1)[k % 4]), center[2]]
         simple.Render(view)
 
-    def lens_step_of(lens):
-        def lens_step(k):
-            du, dv = offsets[k % len(offsets)]
-            lens.Center = [center[0] + du, center[1], center[2] + dv]
-            simple.Render(view)
-        return lens_step
+    lens_step_of = lens_mover(view, center, offsets)
 
     def prepare(key):
         simple.Show(volume, view) if key == "slice" else simple.Hide(volume, view)

@@ -22,7 +22,7 @@ import sys
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from fisheye_gui_driver import Session, xdotool  # noqa: E402
+from fisheye_gui_driver import Session, finish, xdotool  # noqa: E402
 
 paraview, plugin_dir, phantom, scripts_dir, work = sys.argv[1:6]
 failures = []
@@ -149,8 +149,4 @@ except Exception as error:  # a broken GUI or probe is a failure, not a crash of
 finally:
     session.close()
 
-if failures:
-    print("--- ParaView's output:")
-    print(session.tail_of_log())
-print("TestFisheyeRealInput: %d failure(s)" % len(failures))
-sys.exit(1 if failures else 0)
+finish(session, failures, "TestFisheyeRealInput")

@@ -5,6 +5,7 @@ X input with xdotool and maps between screen and view positions.
 """
 import json
 import os
+import sys
 import shutil
 import subprocess
 import time
@@ -115,3 +116,12 @@ class Session:
     def tail_of_log(self, characters=4000):
         with open(self.log_path) as handle:
             return handle.read()[-characters:]
+
+
+def finish(session, failures, name):
+    """Ends a test: ParaView's output on failure, the count, exit status 1 if anything failed."""
+    if failures:
+        print("--- ParaView's output:")
+        print(session.tail_of_log())
+    print("%s: %d failure(s)" % (name, len(failures)))
+    sys.exit(1 if failures else 0)
