@@ -229,6 +229,7 @@ foreach (_fisheye_gui_test IN LISTS _fisheye_cs_tests)
   list(FIND _fisheye_gui_tests "${_fisheye_gui_test}" _at)
   list(GET _fisheye_gui_scripts ${_at} _fisheye_script)
   list(APPEND _fisheye_cs_scripts "${_fisheye_script}")
+  set(_fisheye_script_${_fisheye_gui_test} "${_fisheye_script}")
 endforeach ()
 paraview_add_client_server_tests(
   LOAD_PLUGIN FisheyeLens
@@ -236,6 +237,20 @@ paraview_add_client_server_tests(
   BASELINE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/Data/Baseline"
   DATA_DIRECTORY "${_fisheye_data}"
   TEST_SCRIPTS ${_fisheye_cs_scripts})
+# And with an MPI pvserver of 2 ranks (pvcs-mpi2.<Script>): the lens slice is split between them.
+paraview_add_client_server_tests(
+  PREFIX "pvcs-mpi2"
+  NUMPROCS 2
+  LOAD_PLUGIN FisheyeLens
+  PLUGIN_PATH "$<TARGET_FILE_DIR:FisheyeLens>"
+  BASELINE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/Data/Baseline"
+  DATA_DIRECTORY "${_fisheye_data}"
+  TEST_SCRIPTS "${_fisheye_script_FisheyeLensRenderView}")
+set_tests_properties(pvcs-mpi2.FisheyeLensRenderView PROPERTIES
+  FIXTURES_REQUIRED FisheyePhantomSmall
+  LABELS "FisheyeLens;Plugin;GUI;Rendering;ClientServer;Distributed"
+  ENVIRONMENT "${_fisheye_mpi_environment};SMTESTDRIVER_MPI_NUMPROCS=2"
+  TIMEOUT 300)
 foreach (_fisheye_gui_test IN LISTS _fisheye_cs_tests)
   set_tests_properties(pvcs.${_fisheye_gui_test} PROPERTIES
     FIXTURES_REQUIRED FisheyePhantomSmall
