@@ -44,6 +44,21 @@ case "$codename" in
     ;;
 esac
 
+# ParaView's client-server connections need this machine's hostname to resolve: pvserver announces
+# "Accepting connection(s): <hostname>:<port>" and smTestDriver's pvcs.* tests connect there
+# (pvserver's --hostname does not change that line). A fresh container's /etc/hosts often lacks
+# the name; add it for the loopback address then.
+host="$(hostname 2>/dev/null || true)"
+if [ -n "$host" ] && ! getent hosts "$host" >/dev/null 2>&1; then
+  if [ "$(id -u)" -eq 0 ] && [ -w /etc/hosts ]; then
+    echo "127.0.1.1 $host" >>/etc/hosts
+    echo "setup-deps: added '$host' to /etc/hosts (ParaView's client-server tests connect to it)"
+  else
+    echo "setup-deps: warning: the hostname '$host' does not resolve; add it to /etc/hosts," \
+      "else the pvcs.* tests cannot connect" >&2
+  fi
+fi
+
 missing=()
 for p in "${packages[@]}"; do
   if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "ok installed"; then

@@ -236,9 +236,6 @@ paraview_add_client_server_tests(
   PLUGIN_PATH "$<TARGET_FILE_DIR:FisheyeLens>"
   BASELINE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/Data/Baseline"
   DATA_DIRECTORY "${_fisheye_data}"
-  # The server announces itself as localhost: the machine's hostname need not resolve (a fresh
-  # container's often does not, and the client then never connects).
-  ARGS --hostname=localhost
   TEST_SCRIPTS ${_fisheye_cs_scripts})
 # And with an MPI pvserver of 2 ranks (pvcs-mpi2.<Script>): the lens slice is split between them.
 paraview_add_client_server_tests(
@@ -248,7 +245,6 @@ paraview_add_client_server_tests(
   PLUGIN_PATH "$<TARGET_FILE_DIR:FisheyeLens>"
   BASELINE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/Data/Baseline"
   DATA_DIRECTORY "${_fisheye_data}"
-  ARGS --hostname=localhost
   TEST_SCRIPTS "${_fisheye_script_FisheyeLensRenderView}")
 set_tests_properties(pvcs-mpi2.FisheyeLensRenderView PROPERTIES
   FIXTURES_REQUIRED FisheyePhantomSmall
