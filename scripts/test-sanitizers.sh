@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
 # The whole ctest suite with the project built under AddressSanitizer + UndefinedBehaviorSanitizer.
 #
-#   scripts/test-sanitizers.sh [BUILD_DIR]      (default: build-sanitize, relative to the repository)
+#   scripts/test-sanitizers.sh [BUILD_DIR [CTEST_ARGS...]]
+#
+# BUILD_DIR: default build-sanitize, relative to the repository. CTEST_ARGS go to ctest (say
+# -R Filters to run a part; the default is the whole suite).
 #
 # Installs what is missing (scripts/setup-deps.sh), configures BUILD_DIR with
 # -fsanitize=address,undefined (RelWithDebInfo; FISHEYE_SANITIZE_BUILD_TYPE=Debug for -O0 traces),
@@ -11,101 +14,123 @@
 # every process the suite starts (LD_PRELOAD; Open MPI's mpiexec passes its environment to the
 # ranks it starts on this machine). The X server is started outside that environment.
 #
-# Every sanitizer report goes to a file in BUILD_DIR/Testing/Temporary/sanitizers/ (a report in a
-# process whose output a test does not show, a pvserver's or a GUI's, is kept too); the reports
-# are printed after ctest's output. Exit status: ctest's; 1 if ctest passed but a process left a
-# report. ctest's summary line is the last line printed.
+# Every ASan report goes to a file in BUILD_DIR/Testing/Temporary/sanitizers/ (a report in a
+# process whose output a test does not show, a pvserver's or a GUI's, is kept too). UBSan reports
+# go to the process' stderr (GCC's libubsan ignores log_path when libasan is loaded: its
+# __sanitizer_set_report_path call binds to libasan's); a UBSan finding stops the process, and the
+# tests' output (Testing/Temporary/LastTest.log) and the logs the tests write (the GUI tests'
+# paraview.log) are searched for them afterwards. The reports are printed after ctest's output.
+# Exit status: ctest's; 1 if ctest passed but a process left a report. ctest's summary line is the
+# last line printed.
 set -euo pipefail
 
-repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-build="${1:-build-sanitize}"
-case "$build" in /*) ;; *) build="$repo/$build" ;; esac
-build_type="${FISHEYE_SANITIZE_BUILD_TYPE:-RelWithDebInfo}"
+# The whole script is one function, read before it runs: editing or checking out another version
+# of this file during a run (it takes a while) does not change what the running copy does.
+main() {
+  repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+  build="${1:-build-sanitize}"
+  [ $# -eq 0 ] || shift
+  case "$build" in /*) ;; *) build="$repo/$build" ;; esac
+  build_type="${FISHEYE_SANITIZE_BUILD_TYPE:-RelWithDebInfo}"
 
-bash "$repo/scripts/setup-deps.sh"
+  bash "$repo/scripts/setup-deps.sh"
 
-sanitize="-fsanitize=address,undefined"
-# Always configure: the same cache values again cost seconds and rebuild nothing, and a tree first
-# configured otherwise gets the sanitizer flags (the build step then rebuilds everything).
-cmake -S "$repo" -B "$build" \
-  -DCMAKE_BUILD_TYPE="$build_type" \
-  -DBUILD_SHARED_LIBS=ON -DBUILD_TESTING=ON \
-  -DCMAKE_C_FLAGS="$sanitize -fno-omit-frame-pointer" \
-  -DCMAKE_CXX_FLAGS="$sanitize -fno-omit-frame-pointer" \
-  -DCMAKE_EXE_LINKER_FLAGS="$sanitize" \
-  -DCMAKE_SHARED_LINKER_FLAGS="$sanitize" \
-  -DCMAKE_MODULE_LINKER_FLAGS="$sanitize"
-cmake --build "$build" -j"$(nproc)"
+  sanitize="-fsanitize=address,undefined"
+  # Always configure: the same cache values again cost seconds and rebuild nothing, and a tree first
+  # configured otherwise gets the sanitizer flags (the build step then rebuilds everything).
+  cmake -S "$repo" -B "$build" \
+    -DCMAKE_BUILD_TYPE="$build_type" \
+    -DBUILD_SHARED_LIBS=ON -DBUILD_TESTING=ON \
+    -DCMAKE_C_FLAGS="$sanitize -fno-omit-frame-pointer" \
+    -DCMAKE_CXX_FLAGS="$sanitize -fno-omit-frame-pointer" \
+    -DCMAKE_EXE_LINKER_FLAGS="$sanitize" \
+    -DCMAKE_SHARED_LINKER_FLAGS="$sanitize" \
+    -DCMAKE_MODULE_LINKER_FLAGS="$sanitize"
+  cmake --build "$build" -j"$(nproc)"
 
-# The runtimes GCC links the instrumented code with; libasan first (ASan refuses to start
-# otherwise), then libubsan (the plugin's dependency, loaded up front rather than by dlopen).
-asan_lib="$(gcc -print-file-name=libasan.so)"
-ubsan_lib="$(gcc -print-file-name=libubsan.so)"
-for lib in "$asan_lib" "$ubsan_lib"; do
-  if [ ! -e "$lib" ]; then
-    echo "test-sanitizers: $lib not found (gcc's sanitizer runtimes: libasan8, libubsan1)" >&2
-    exit 1
-  fi
-done
-
-reports="$build/Testing/Temporary/sanitizers"
-rm -rf "$reports"
-mkdir -p "$reports"
-suppressions="$repo/scripts/sanitizers"
-
-# ASan (see the README, "Sanitizers", for why each option):
-#   detect_leaks=0            ParaView, Qt and Python leave their singletons to the OS at exit
-#   log_path, log_exe_name    one file per reporting process: <exe>.<pid>
-#   print_cmdline=1           the report names the command (which test's process it was)
-#   check_initialization_order, strict_init_order   static initialisation order of our globals
-#   detect_stack_use_after_return=1   pointers to a returned function's locals
-#   suppressions              third-party findings only, each line says why
-# ASan stops at the first error (its errors are not recoverable: halt_on_error is implied).
-asan_options="detect_leaks=0:log_path=$reports/asan:log_exe_name=1:print_cmdline=1"
-asan_options+=":check_initialization_order=1:strict_init_order=1"
-asan_options+=":detect_stack_use_after_return=1"
-asan_options+=":suppressions=$suppressions/asan.supp"
-# UBSan: a finding stops the process (by default UBSan prints and carries on, and the test passes).
-ubsan_options="print_stacktrace=1:halt_on_error=1:report_error_type=1"
-ubsan_options+=":log_path=$reports/ubsan:log_exe_name=1"
-ubsan_options+=":suppressions=$suppressions/ubsan.supp"
-
-# One X server for the whole run, outside the preloaded environment (see scripts/test.sh for -n
-# and -noreset). The environment is set inside xvfb-run so that it reaches ctest and its tests.
-log="$build/Testing/Temporary/fisheye-test-sanitizers.log"
-mkdir -p "$(dirname "$log")"
-start=$(date +%s)
-set +e
-(cd "$build" && xvfb-run -a -n $((100 + RANDOM % 800)) -s "-screen 0 1280x1024x24 -noreset" \
-  env LD_PRELOAD="$asan_lib $ubsan_lib" ASAN_OPTIONS="$asan_options" \
-      UBSAN_OPTIONS="$ubsan_options" \
-  ctest --output-on-failure) 2>&1 | tee "$log"
-status=${PIPESTATUS[0]}
-set -e
-elapsed=$(( $(date +%s) - start ))
-
-summary="$(grep -E '^[0-9]+% tests passed, [0-9]+ tests? failed out of [0-9]+' "$log" | tail -n 1 || true)"
-
-shopt -s nullglob
-found=("$reports"/*)
-shopt -u nullglob
-echo
-if [ ${#found[@]} -eq 0 ]; then
-  echo "test-sanitizers: no sanitizer reports ($reports is empty); suite took ${elapsed} s"
-else
-  echo "test-sanitizers: ${#found[@]} sanitizer report(s) in $reports:"
-  for f in "${found[@]}"; do
-    echo "---- $(basename "$f")"
-    head -n 40 "$f"
+  # The runtimes GCC links the instrumented code with; libasan first (ASan refuses to start
+  # otherwise), then libubsan (the plugin's dependency, loaded up front rather than by dlopen).
+  asan_lib="$(gcc -print-file-name=libasan.so)"
+  ubsan_lib="$(gcc -print-file-name=libubsan.so)"
+  for lib in "$asan_lib" "$ubsan_lib"; do
+    if [ ! -e "$lib" ]; then
+      echo "test-sanitizers: $lib not found (gcc's sanitizer runtimes: libasan8, libubsan1)" >&2
+      exit 1
+    fi
   done
-  echo "test-sanitizers: ${#found[@]} sanitizer report(s) (above); suite took ${elapsed} s"
-  [ "$status" -ne 0 ] || status=1
-fi
 
-if [ -z "$summary" ]; then
-  echo "test-sanitizers: ctest did not report a summary (exit status $status)"
-  [ "$status" -ne 0 ] || status=1
-  exit "$status"
-fi
-echo "$summary"
-exit "$status"
+  reports="$build/Testing/Temporary/sanitizers"
+  rm -rf "$reports"
+  mkdir -p "$reports"
+  suppressions="$repo/scripts/sanitizers"
+
+  # ASan (see the README, "Sanitizers", for why each option):
+  #   detect_leaks=0            ParaView, Qt and Python leave their singletons to the OS at exit
+  #   log_path, log_exe_name    one file per reporting process: <exe>.<pid>
+  #   print_cmdline=1           the report names the command (which test's process it was)
+  #   check_initialization_order, strict_init_order   static initialisation order of our globals
+  #   detect_stack_use_after_return=1   pointers to a returned function's locals
+  #   suppressions              third-party findings only, each line says why
+  # ASan stops at the first error (its errors are not recoverable: halt_on_error is implied).
+  asan_options="detect_leaks=0:log_path=$reports/asan:log_exe_name=1:print_cmdline=1"
+  asan_options+=":check_initialization_order=1:strict_init_order=1"
+  asan_options+=":detect_stack_use_after_return=1"
+  asan_options+=":suppressions=$suppressions/asan.supp"
+  # UBSan: a finding stops the process (by default UBSan prints and carries on: the test passes).
+  ubsan_options="print_stacktrace=1:halt_on_error=1:report_error_type=1"
+  ubsan_options+=":suppressions=$suppressions/ubsan.supp"
+
+  # One X server for the whole run, outside the preloaded environment (see scripts/test.sh for -n
+  # and -noreset). The environment is set inside xvfb-run so that it reaches ctest and its tests.
+  log="$build/Testing/Temporary/fisheye-test-sanitizers.log"
+  mkdir -p "$(dirname "$log")"
+  start=$(date +%s)
+  touch "$reports/.start"
+  set +e
+  (cd "$build" && xvfb-run -a -n $((100 + RANDOM % 800)) -s "-screen 0 1280x1024x24 -noreset" \
+    env LD_PRELOAD="$asan_lib $ubsan_lib" ASAN_OPTIONS="$asan_options" \
+        UBSAN_OPTIONS="$ubsan_options" \
+    ctest --output-on-failure "$@") 2>&1 | tee "$log"
+  status=${PIPESTATUS[0]}
+  set -e
+  elapsed=$(( $(date +%s) - start ))
+
+  summary="$(grep -E '^[0-9]+% tests passed, [0-9]+ tests? failed out of [0-9]+' "$log" \
+    | tail -n 1 || true)"
+
+  shopt -s nullglob
+  found=("$reports"/asan.*)
+  shopt -u nullglob
+  # UBSan's reports: in the tests' output and in the logs the tests wrote during this run.
+  ubsan_logs=()
+  while IFS= read -r f; do ubsan_logs+=("$f"); done < <(
+    find "$build" -name '*.log' -newer "$reports/.start" ! -path "$log" -type f \
+      -exec grep -l -a -E ': runtime error: ' {} + 2>/dev/null || true)
+  for f in "${ubsan_logs[@]}"; do
+    copy="$reports/ubsan.$(basename "$(dirname "$f")").$(basename "$f")"
+    grep -a -E -A 30 ': runtime error: ' "$f" >"$copy" || true
+    found+=("$copy")
+  done
+  echo
+  if [ ${#found[@]} -eq 0 ]; then
+    echo "test-sanitizers: no sanitizer reports ($reports is empty); suite took ${elapsed} s"
+  else
+    echo "test-sanitizers: ${#found[@]} sanitizer report(s) in $reports:"
+    for f in "${found[@]}"; do
+      echo "---- $(basename "$f")"
+      head -n 40 "$f"
+    done
+    echo "test-sanitizers: ${#found[@]} sanitizer report(s) (above); suite took ${elapsed} s"
+    [ "$status" -ne 0 ] || status=1
+  fi
+
+  if [ -z "$summary" ]; then
+    echo "test-sanitizers: ctest did not report a summary (exit status $status)"
+    [ "$status" -ne 0 ] || status=1
+    return "$status"
+  fi
+  echo "$summary"
+  return "$status"
+}
+
+main "$@"
