@@ -19,10 +19,42 @@
 # go to the process' stderr (GCC's libubsan ignores log_path when libasan is loaded: its
 # __sanitizer_set_report_path call binds to libasan's); a UBSan finding stops the process, and the
 # tests' output (Testing/Temporary/LastTest.log) and the logs the tests write (the GUI tests'
-# paraview.log) are searched for them afterwards. The reports are printed after ctest's output.
+# paraview.log) are searched for them afterwards (where a test drops a process' output, as
+# Plugin.ClientServer.Python does with its pvserver's once it runs, only the failure shows).
+# The reports are printed after ctest's output.
 # Exit status: ctest's; 1 if ctest passed but a process left a report. ctest's summary line is the
 # last line printed.
 set -euo pipefail
+
+# The head of an ASan report: the error, the command, the first stack (12 frames), the summary.
+asan_digest() {
+  awk '/ERROR: AddressSanitizer|^SUMMARY:|^Command:/ { print; next }
+       /^    #[0-9]/ { if (!done && frames < 12) { print; frames++ } next }
+       frames > 0 { done = 1 }' "$1"
+}
+
+# Each UBSan finding in a log once: "runtime error" line and its first stack frames, named by the
+# ctest test it was in (LastTest.log) or by the log's path.
+ubsan_findings() {
+  awk -v logname="$1" '
+    /^[0-9]+\/[0-9]+ Test: / { test = $3; cur = ""; next }
+    match($0, /[^ "]*:[0-9]+:[0-9]+: runtime error: [^"]*/) {
+      cur = (test != "" ? "test " test : logname) "\n" substr($0, RSTART, RLENGTH)
+      if (!(cur in seen)) { seen[cur] = 1; order[++n] = cur }
+      next
+    }
+    cur != "" && /^ *#[0-9]+ / {
+      if (!(cur in done) && nframes[cur] < 12) { frames[cur] = frames[cur] $0 "\n"; nframes[cur]++ }
+      next
+    }
+    cur != "" { if (nframes[cur] > 0) done[cur] = 1; cur = "" }
+    END {
+      for (i = 1; i <= n; i++) {
+        split(order[i], part, "\n")
+        printf "---- UBSan in %s\n%s\n%s", part[1], part[2], frames[order[i]]
+      }
+    }' "$1"
+}
 
 # The whole script is one function, read before it runs: editing or checking out another version
 # of this file during a run (it takes a while) does not change what the running copy does.
@@ -34,6 +66,9 @@ main() {
   build_type="${FISHEYE_SANITIZE_BUILD_TYPE:-RelWithDebInfo}"
 
   bash "$repo/scripts/setup-deps.sh"
+
+  local build_start build_time
+  build_start=$(date +%s)
 
   sanitize="-fsanitize=address,undefined"
   # Always configure: the same cache values again cost seconds and rebuild nothing, and a tree first
@@ -47,6 +82,7 @@ main() {
     -DCMAKE_SHARED_LINKER_FLAGS="$sanitize" \
     -DCMAKE_MODULE_LINKER_FLAGS="$sanitize"
   cmake --build "$build" -j"$(nproc)"
+  build_time=$(( $(date +%s) - build_start ))
 
   # The runtimes GCC links the instrumented code with; libasan first (ASan refuses to start
   # otherwise), then libubsan (the plugin's dependency, loaded up front rather than by dlopen).
@@ -66,7 +102,7 @@ main() {
 
   # ASan (see the README, "Sanitizers", for why each option):
   #   detect_leaks=0            ParaView, Qt and Python leave their singletons to the OS at exit
-  #   log_path, log_exe_name    one file per reporting process: <exe>.<pid>
+  #   log_path, log_exe_name    one file per reporting process: asan.<exe>.<pid>
   #   print_cmdline=1           the report names the command (which test's process it was)
   #   check_initialization_order, strict_init_order   static initialisation order of our globals
   #   detect_stack_use_after_return=1   pointers to a returned function's locals
@@ -84,7 +120,8 @@ main() {
   # and -noreset). The environment is set inside xvfb-run so that it reaches ctest and its tests.
   log="$build/Testing/Temporary/fisheye-test-sanitizers.log"
   mkdir -p "$(dirname "$log")"
-  start=$(date +%s)
+  local suite_start
+  suite_start=$(date +%s)
   touch "$reports/.start"
   set +e
   (cd "$build" && xvfb-run -a -n $((100 + RANDOM % 800)) -s "-screen 0 1280x1024x24 -noreset" \
@@ -93,34 +130,42 @@ main() {
     ctest --output-on-failure "$@") 2>&1 | tee "$log"
   status=${PIPESTATUS[0]}
   set -e
-  elapsed=$(( $(date +%s) - start ))
+  local suite_time=$(( $(date +%s) - suite_start ))
 
   summary="$(grep -E '^[0-9]+% tests passed, [0-9]+ tests? failed out of [0-9]+' "$log" \
     | tail -n 1 || true)"
 
+  # ASan's reports: one file per process. UBSan's: in the tests' output and in the logs the tests
+  # wrote during this run, gathered into ubsan.txt (each finding once, with the test it was in).
   shopt -s nullglob
-  found=("$reports"/asan.*)
+  local asan_reports=("$reports"/asan.*)
   shopt -u nullglob
-  # UBSan's reports: in the tests' output and in the logs the tests wrote during this run.
-  ubsan_logs=()
-  while IFS= read -r f; do ubsan_logs+=("$f"); done < <(
-    find "$build" -name '*.log' -newer "$reports/.start" ! -path "$log" -type f \
-      -exec grep -l -a -E ': runtime error: ' {} + 2>/dev/null || true)
-  for f in "${ubsan_logs[@]}"; do
-    copy="$reports/ubsan.$(basename "$(dirname "$f")").$(basename "$f")"
-    grep -a -E -A 30 ': runtime error: ' "$f" >"$copy" || true
-    found+=("$copy")
-  done
+  local ubsan="$reports/ubsan.txt"
+  find "$build" -name '*.log' -newer "$reports/.start" ! -path "$log" -type f \
+      -exec grep -l -a -E ': runtime error: ' {} + 2>/dev/null \
+    | while IFS= read -r f; do ubsan_findings "$f"; done >"$ubsan" || true
+  local ubsan_count
+  ubsan_count=$(grep -c '^---- UBSan' "$ubsan" || true)
+  [ "$ubsan_count" -gt 0 ] || rm -f "$ubsan"
+
   echo
-  if [ ${#found[@]} -eq 0 ]; then
-    echo "test-sanitizers: no sanitizer reports ($reports is empty); suite took ${elapsed} s"
+  local count=$(( ${#asan_reports[@]} + ubsan_count ))
+  if [ "$count" -eq 0 ]; then
+    echo "test-sanitizers: no sanitizer reports; build $build_time s, suite $suite_time s"
   else
-    echo "test-sanitizers: ${#found[@]} sanitizer report(s) in $reports:"
-    for f in "${found[@]}"; do
-      echo "---- $(basename "$f")"
-      head -n 40 "$f"
+    local f shown=0
+    for f in "${asan_reports[@]}"; do
+      if [ "$shown" -lt 10 ]; then
+        echo "---- ASan: $f"
+        asan_digest "$f"
+      else
+        echo "---- ASan: $f (not shown)"
+      fi
+      shown=$((shown + 1))
     done
-    echo "test-sanitizers: ${#found[@]} sanitizer report(s) (above); suite took ${elapsed} s"
+    [ "$ubsan_count" -eq 0 ] || cat "$ubsan"
+    echo "test-sanitizers: ${#asan_reports[@]} ASan and $ubsan_count UBSan report(s) (above;" \
+      "all in $reports); build $build_time s, suite $suite_time s"
     [ "$status" -ne 0 ] || status=1
   fi
 
