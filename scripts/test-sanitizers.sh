@@ -28,7 +28,7 @@ set -euo pipefail
 
 # The head of an ASan report: the error, the command, the first stack (12 frames), the summary.
 asan_digest() {
-  awk '/ERROR: AddressSanitizer|^SUMMARY:|^Command:/ { print; next }
+  awk '/ERROR: (Address|Leak)Sanitizer|^SUMMARY:|^Command:/ { print; next }
        /^    #[0-9]/ { if (!done && frames < 12) { print; frames++ } next }
        frames > 0 { done = 1 }' "$1"
 }
@@ -100,8 +100,21 @@ main() {
   mkdir -p "$reports"
   suppressions="$repo/scripts/sanitizers"
 
+  # Leak checking for the project's own programs (the C++ tests, fisheye-phantom, the benchmarks:
+  # instrumented, and leak-free), not for ParaView's, Qt's and Python's, which leave their
+  # singletons to the OS at exit: ASan reads BUILD_DIR/Testing/Temporary/sanitizer-options/<exe>
+  # (include_if_exists, %b: the executable's name), written here for each program in BUILD_DIR/bin.
+  local per_exe="$build/Testing/Temporary/sanitizer-options" exe
+  rm -rf "$per_exe"
+  mkdir -p "$per_exe"
+  for exe in "$build"/bin/*; do
+    if [ -f "$exe" ] && [ -x "$exe" ]; then
+      echo "detect_leaks=1" >"$per_exe/$(basename "$exe")"
+    fi
+  done
+
   # ASan (see the README, "Sanitizers", for why each option):
-  #   detect_leaks=0            ParaView, Qt and Python leave their singletons to the OS at exit
+  #   detect_leaks=0            but 1 for the project's programs (above)
   #   log_path, log_exe_name    one file per reporting process: asan.<exe>.<pid>
   #   print_cmdline=1           the report names the command (which test's process it was)
   #   check_initialization_order, strict_init_order   static initialisation order of our globals
@@ -112,6 +125,7 @@ main() {
   asan_options+=":check_initialization_order=1:strict_init_order=1"
   asan_options+=":detect_stack_use_after_return=1"
   asan_options+=":suppressions=$suppressions/asan.supp"
+  asan_options+=":include_if_exists=$per_exe/%b"
   # UBSan: a finding stops the process (by default UBSan prints and carries on: the test passes).
   ubsan_options="print_stacktrace=1:halt_on_error=1:report_error_type=1"
   ubsan_options+=":suppressions=$suppressions/ubsan.supp"
@@ -178,4 +192,5 @@ main() {
   return "$status"
 }
 
-main "$@"
+# On one line: bash reads the rest of the file only after main returns, and by then it may differ.
+main "$@"; exit
