@@ -65,6 +65,16 @@ main() {
   case "$build" in /*) ;; *) build="$repo/$build" ;; esac
   build_type="${FISHEYE_SANITIZE_BUILD_TYPE:-RelWithDebInfo}"
 
+  # A tree configured without the sanitizers (scripts/test.sh's "build") is left alone: configuring
+  # it here would turn it into a sanitizer build and rebuild all of it.
+  if [ -f "$build/CMakeCache.txt" ] &&
+     ! grep -q '^CMAKE_CXX_FLAGS:STRING=.*-fsanitize=address,undefined' \
+       "$build/CMakeCache.txt"; then
+    echo "test-sanitizers: $build was configured without -fsanitize=address,undefined;" \
+      "give another build directory (default: build-sanitize)" >&2
+    return 1
+  fi
+
   bash "$repo/scripts/setup-deps.sh"
 
   local build_start build_time
