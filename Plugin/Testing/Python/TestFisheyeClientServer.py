@@ -88,7 +88,9 @@ def start_server(ranks):
     env = {key: value for key, value in os.environ.items()
            if not key.startswith(("OMPI_", "PMIX_", "PMI_", "OPAL_", "PRTE_"))}
     env.update(OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
-               OMPI_MCA_rmaps_base_oversubscribe="1")
+               OMPI_MCA_rmaps_base_oversubscribe="1",
+               # Open MPI 5 (trixie) takes the oversubscribe setting from PRRTE.
+               PRTE_MCA_rmaps_default_mapping_policy=":oversubscribe")
     server = subprocess.Popen(command, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                               universal_newlines=True)
     deadline = time.time() + 60

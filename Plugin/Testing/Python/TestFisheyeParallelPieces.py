@@ -82,7 +82,9 @@ def run(outdir, nranks, extra=()):
     env = {key: value for key, value in os.environ.items()
            if not key.startswith(("OMPI_", "PMIX_", "PMI_", "OPAL_", "PRTE_"))}
     env.update(OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
-               OMPI_MCA_rmaps_base_oversubscribe="1")
+               OMPI_MCA_rmaps_base_oversubscribe="1",
+               # Open MPI 5 (trixie) takes the oversubscribe setting from PRRTE.
+               PRTE_MCA_rmaps_default_mapping_policy=":oversubscribe")
     if "--defaults-only" in extra:
         command.remove("--defaults-only")
         command.append("--defaults-only")
