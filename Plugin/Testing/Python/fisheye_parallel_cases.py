@@ -59,7 +59,6 @@ def main():
         handle.write("%r %r %r %r\n" % (lens.SliceIndex, list(lens.Center), lens.Radius,
                                        lens.InnerRadius))
     if len(sys.argv) > 4 and sys.argv[4] == "--defaults-only":
-        simple.Disconnect()
         return
     for name, p in cases():
         lens.SliceOrientation = p["SliceOrientation"]
@@ -77,7 +76,9 @@ def main():
         lens.InnerRadius = 5.5
         simple.SaveData(os.path.join(outdir, name + ".pvti"), proxy=lens,
                         DataMode="Binary")
-    simple.Disconnect()
+    # No simple.Disconnect(): under `mpiexec pvbatch` ParaView 5.13 then sends the satellites'
+    # break twice (vtkPVSessionCore's destructor, then pvpython.h's check for "no session left",
+    # paraview/paraview#21546) and rank 0 hangs in that second broadcast at exit.
 
 
 if __name__ == "__main__":
