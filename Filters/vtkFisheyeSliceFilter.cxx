@@ -1324,23 +1324,29 @@ void vtkFisheyeSliceFilter::SetProbePoint(double x, double y, double z)
 //------------------------------------------------------------------------------
 double* vtkFisheyeSliceFilter::GetProbeResult()
 {
-  double* r = this->ProbeResult;
+  this->Probe(this->ProbePoint, this->ProbeResult);
+  return this->ProbeResult;
+}
+
+//------------------------------------------------------------------------------
+int vtkFisheyeSliceFilter::Probe(const double point[3], double r[ProbeResultSize]) const
+{
   std::fill(r, r + ProbeResultSize, std::nan(""));
   r[0] = 0.0;
   const LastLens* last = this->Last.get();
-  if (!last || !last->Input || !std::isfinite(this->ProbePoint[0]) ||
-    !std::isfinite(this->ProbePoint[1]) || !std::isfinite(this->ProbePoint[2]))
+  if (!last || !last->Input || !std::isfinite(point[0]) || !std::isfinite(point[1]) ||
+    !std::isfinite(point[2]))
   {
-    return r;
+    return PROBE_OFF_SLICE;
   }
   const vtkFisheyeSliceFrame& frame = last->Frame;
   double pu, pv;
-  frame.WorldToSlice(this->ProbePoint, pu, pv);
+  frame.WorldToSlice(point, pu, pv);
   double bounds[4];
   frame.GetBounds(bounds);
   if (DistanceToRectangle(pu, pv, bounds) > 0.0)
   {
-    return r;
+    return PROBE_OFF_SLICE;
   }
   double su = pu, sv = pv, magnification = 1.0;
   const vtkFisheyeLensProfile* profile =
@@ -1361,35 +1367,42 @@ double* vtkFisheyeSliceFilter::GetProbeResult()
       magnification = 1.0 / std::abs(xu * yv - xv * yu);
     }
   }
-  // Clamped to the slice as the samples are.
-  const int* local = frame.GetLocalExtent();
+  // Clamped to the (whole) slice as the samples are.
+  const int* slice = frame.GetLocalExtent();
   const double ci =
-    std::max(0.0, std::min(frame.UToIndex(su) - local[0], frame.GetNumberOfU() - 1.0));
+    std::max(0.0, std::min(frame.UToIndex(su) - slice[0], frame.GetNumberOfU() - 1.0));
   const double cj =
-    std::max(0.0, std::min(frame.VToIndex(sv) - local[2], frame.GetNumberOfV() - 1.0));
-  su = frame.IndexToU(local[0] + ci);
-  sv = frame.IndexToV(local[2] + cj);
+    std::max(0.0, std::min(frame.VToIndex(sv) - slice[2], frame.GetNumberOfV() - 1.0));
+  su = frame.IndexToU(slice[0] + ci);
+  sv = frame.IndexToV(slice[2] + cj);
   r[0] = 1.0;
   frame.SliceToWorld(su, sv, last->NormalCoordinate, r + 1);
   int ijk[3];
-  ijk[frame.GetUAxis()] = local[0] + static_cast<int>(std::floor(ci + 0.5));
-  ijk[frame.GetVAxis()] = local[2] + static_cast<int>(std::floor(cj + 0.5));
+  ijk[frame.GetUAxis()] = slice[0] + static_cast<int>(std::floor(ci + 0.5));
+  ijk[frame.GetVAxis()] = slice[2] + static_cast<int>(std::floor(cj + 0.5));
   ijk[frame.GetNormalAxis()] = last->SliceIndex;
   r[4] = ijk[0];
   r[5] = ijk[1];
   r[6] = ijk[2];
-  vtkPointData* pd = last->Input->GetPointData();
-  vtkDataArray* values = pd->GetScalars() ? pd->GetScalars() : pd->GetArray(0);
-  if (values)
+  r[8] = magnification;
+  // The value only where this process' input holds the voxel (a piece of a distributed input
+  // has fewer points than the whole slice: ComputePointId() does not check the extent).
+  const int* extent = last->Input->GetExtent();
+  for (int a = 0; a < 3; ++a)
   {
-    const vtkIdType id = last->Input->ComputePointId(ijk);
-    if (id >= 0 && id < values->GetNumberOfTuples())
+    if (ijk[a] < extent[2 * a] || ijk[a] > extent[2 * a + 1])
     {
-      r[7] = values->GetComponent(id, 0);
+      return PROBE_VALUE_ELSEWHERE;
     }
   }
-  r[8] = magnification;
-  return r;
+  vtkPointData* pd = last->Input->GetPointData();
+  vtkDataArray* values = pd->GetScalars() ? pd->GetScalars() : pd->GetArray(0);
+  const vtkIdType id = last->Input->ComputePointId(ijk);
+  if (values && id >= 0 && id < values->GetNumberOfTuples())
+  {
+    r[7] = values->GetComponent(id, 0);
+  }
+  return PROBE_VALUE_HERE;
 }
 
 //------------------------------------------------------------------------------

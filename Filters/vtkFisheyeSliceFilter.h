@@ -222,7 +222,8 @@ public:
    * nearest input voxel i, j, k, the input's value there (active scalars, else the first point
    * array; component 0; NaN when there is none), areal magnification }. Off the slice, or
    * before the first update, everything but the flag is NaN. With the lens off the source is
-   * the point itself.
+   * the point itself. The value is that of this process' input: NaN when the voxel lies outside
+   * the piece this process was given (see Probe()).
    */
   void SetProbePoint(double x, double y, double z);
   void SetProbePoint(const double point[3]) { this->SetProbePoint(point[0], point[1], point[2]); }
@@ -230,6 +231,25 @@ public:
   double* GetProbeResult() VTK_SIZEHINT(9); // ProbeResultSize
   static constexpr int ProbeResultSize = 9;
   ///@}
+
+  /**
+   * What Probe() knew of a point.
+   */
+  enum ProbeStatus
+  {
+    PROBE_OFF_SLICE = 0,      ///< not on the last update's slice (or no update yet)
+    PROBE_VALUE_HERE = 1,     ///< on the slice; the voxel is in this process' input
+    PROBE_VALUE_ELSEWHERE = 2 ///< on the slice; the voxel is in another piece (value NaN)
+  };
+
+  /**
+   * The probe of GetProbeResult() for any world point, without touching ProbePoint. The source
+   * position, voxel and magnification depend only on the lens, which is the same on every
+   * process (it lives in the whole slice's frame); the value needs the voxel, which only the
+   * processes whose input piece holds it have. Distributed callers merge the processes' results
+   * by status (vtkPVFisheyeProbeInformation in the ParaView plugin does).
+   */
+  int Probe(const double point[3], double result[ProbeResultSize]) const;
 
   ///@{
   /**

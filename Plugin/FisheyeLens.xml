@@ -254,7 +254,8 @@
           Where the output point at Probe Point shows the input from, for the last update's
           lens: on the slice (1) or not (0), the true world position x, y, z, the nearest input
           voxel's indices i, j, k, the input's value there (active scalars, component 0) and the
-          local areal magnification.
+          local areal magnification. Gathered from every rank of a distributed server (the value
+          from the rank whose piece holds the voxel).
         </Documentation>
       </DoubleVectorProperty>
 

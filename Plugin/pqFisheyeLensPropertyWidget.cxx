@@ -9,7 +9,6 @@
 #include "pqSignalAdaptors.h"
 #include "pqUndoStack.h"
 #include "pqView.h"
-#include "vtkClientServerStream.h"
 #include "vtkCommand.h"
 #include "vtkFisheyeLensConstants.h"
 #include "vtkFisheyeLensRepresentation.h"
@@ -19,6 +18,7 @@
 #include "vtkPVDataInformation.h"
 #include "vtkRenderWindowInteractor.h"
 #include "vtkRenderer.h"
+#include "vtkSMFisheyeSliceFilterProxy.h"
 #include "vtkSMIntVectorProperty.h"
 #include "vtkSMNewWidgetRepresentationProxy.h"
 #include "vtkSMPropertyGroup.h"
@@ -1037,30 +1037,17 @@ bool pqFisheyeLensPropertyWidget::cursorOutputPoint(const int display[2], double
 //-----------------------------------------------------------------------------
 void pqFisheyeLensPropertyWidget::updateReadout()
 {
-  vtkSMProxy* filter = this->proxy();
-  vtkSMProperty* resultProp = filter ? filter->GetProperty("ProbeResult") : nullptr;
-  if (!this->CursorOnSlice || !resultProp || !filter->GetSession())
-  {
-    this->showReadout(nullptr);
-    return;
-  }
-  // Straight to the filter's VTK object (SetProbePoint does not modify it): no property, so no
-  // undo step, trace line, state entry or pending Apply.
-  vtkClientServerStream stream;
-  stream << vtkClientServerStream::Invoke << VTKOBJECT(filter) << "SetProbePoint"
-         << this->CursorPoint[0] << this->CursorPoint[1] << this->CursorPoint[2]
-         << vtkClientServerStream::End;
-  filter->GetSession()->ExecuteStream(filter->GetLocation(), stream);
-  filter->UpdatePropertyInformation(resultProp);
+  auto* filter = vtkSMFisheyeSliceFilterProxy::SafeDownCast(this->proxy());
   double result[vtkFisheyeSliceFilter::ProbeResultSize];
-  if (vtkSMPropertyHelper(resultProp).GetNumberOfElements() !=
-    static_cast<unsigned int>(vtkFisheyeSliceFilter::ProbeResultSize))
+  // Gathered from every rank, with no property: no undo step, trace line, state entry or
+  // pending Apply.
+  if (!this->CursorOnSlice || !filter || !filter->GetSession() ||
+    !filter->Probe(this->CursorPoint, result))
   {
     this->showReadout(nullptr);
     return;
   }
-  vtkSMPropertyHelper(resultProp).Get(result, vtkFisheyeSliceFilter::ProbeResultSize);
-  this->showReadout(result[0] == 1.0 ? result : nullptr);
+  this->showReadout(result);
 }
 
 //-----------------------------------------------------------------------------

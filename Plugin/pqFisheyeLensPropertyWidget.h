@@ -15,14 +15,16 @@
  *
  * Read-out under the cursor: while the lens widget is shown and the mouse pointer is over the
  * lens' slice in the view, the "Under the cursor" box shows where the pixel under the pointer
- * really comes from: the filter's probe (ProbePoint / ProbeResult) for the output point nearest
- * to the pointer's world position on the slice plane: the true source position, the nearest
+ * really comes from: the filter's probe (vtkSMFisheyeSliceFilterProxy::Probe(), what
+ * ProbeResult reports) for the output point nearest to the pointer's world position on the
+ * slice plane: the true source position, the nearest
  * input voxel, the input's value there and the local magnification (areal and linear). The
  * pointer's position is taken from the view's interactor on the client (mouse moves, also
  * during drags), intersected with the slice plane by the lens representation, and probed at
- * most every ReadoutInterval() ms (the last position always); the probe point is pushed to the
- * filter's VTK object with a client-server stream, so it neither modifies the filter proxy
- * nor enters undo, trace or state, and works in builtin and client-server sessions alike.
+ * most every ReadoutInterval() ms (the last position always); the probe point goes to the
+ * server as the parameter of an information request gathered from every rank (the value comes
+ * from the rank whose piece holds the voxel), so it neither modifies the filter proxy nor enters
+ * undo, trace or state, and works in builtin, client-server and MPI server sessions alike.
  * After every update of the filter (a lens change) the last position is probed again. Off the
  * slice, outside the view or with the widget hidden the box shows "—".
  *

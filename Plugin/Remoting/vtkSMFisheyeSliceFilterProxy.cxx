@@ -4,6 +4,7 @@
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPVFisheyeLensDefaultsInformation.h"
+#include "vtkPVFisheyeProbeInformation.h"
 #include "vtkPVXMLElement.h"
 #include "vtkProcessModule.h"
 #include "vtkSMProperty.h"
@@ -259,7 +260,35 @@ void vtkSMFisheyeSliceFilterProxy::UpdatePropertyInformationInternal(vtkSMProper
   const bool wasUpdating = this->InPropertyInformationUpdate;
   this->InPropertyInformationUpdate = true;
   this->Superclass::UpdatePropertyInformationInternal(prop);
+  // ProbeResult from every rank (the root's own probe, pulled above, has the value only where
+  // the root's piece holds the voxel).
+  vtkSMProperty* probeResult = this->GetProperty("ProbeResult");
+  vtkSMProperty* probePoint = this->GetProperty("ProbePoint");
+  if (probeResult && probePoint && (!prop || prop == probeResult) && this->ObjectsCreated &&
+    vtkSMPropertyHelper(probePoint).GetNumberOfElements() == 3 &&
+    vtkSMPropertyHelper(probeResult).GetNumberOfElements() == 9)
+  {
+    double point[3], result[9];
+    vtkSMPropertyHelper(probePoint).Get(point, 3);
+    this->Probe(point, result);
+    vtkSMPropertyHelper(probeResult).Set(result, 9);
+  }
   this->InPropertyInformationUpdate = wasUpdating;
+}
+
+//------------------------------------------------------------------------------
+bool vtkSMFisheyeSliceFilterProxy::Probe(const double point[3], double result[9])
+{
+  vtkNew<vtkPVFisheyeProbeInformation> info;
+  info->SetPoint(point[0], point[1], point[2]);
+  this->CreateVTKObjects();
+  if (this->ObjectsCreated && this->GetSession())
+  {
+    this->GatherInformation(info);
+  }
+  std::copy(
+    info->GetResult(), info->GetResult() + vtkPVFisheyeProbeInformation::ResultSize, result);
+  return info->GetStatus() != 0;
 }
 
 //------------------------------------------------------------------------------

@@ -33,6 +33,11 @@
  * - a filter without input.
  * The Properties panel (pqFisheyeLensPropertyWidget) already sets the new orientation's
  * defaults before Apply; they differ from the previous ones, so Apply pushes them as they are.
+ *
+ * The ProbeResult information property is gathered from every rank of the data server
+ * (vtkPVFisheyeProbeInformation at ProbePoint), not only read on the root as ParaView reads
+ * information properties: on a distributed server the input value under the probe lives on
+ * the rank whose piece holds it.
  */
 
 #ifndef vtkSMFisheyeSliceFilterProxy_h
@@ -84,6 +89,14 @@ public:
    * with an input) or loaded from a state.
    */
   vtkGetMacro(LensInitialized, bool);
+
+  /**
+   * What the lens of the filter's last update shows at a world point (see
+   * vtkFisheyeSliceFilter::GetProbeResult(); 9 values), gathered from every rank of the data
+   * server, without a property, an undo step or a re-execution. False, with result[0] = 0 and
+   * the rest NaN, when the point is on no slice or the filter has not run.
+   */
+  bool Probe(const double point[3], double result[9]);
 
 protected:
   vtkSMFisheyeSliceFilterProxy();

@@ -12,8 +12,11 @@ pvbatch serially and with `mpiexec -n K pvbatch` for each K. For every case:
 - the pieces are the ranks' own: together they cover the output exactly and two pieces share at
   most one plane of points (VTK's structured pieces share their boundary points, so that no cell
   between two pieces is lost); the sum of their points is reported.
-And the lens defaults are those of serial pvbatch on every rank of mpiexec -n 2 pvbatch and of
-mpiexec -n 2 pvbatch --symmetric (where ParaView applies no domain defaults).
+- ProbeResult at points near every corner of the slice (in every rank's piece), in the lens and
+  off the slice is the serial one (the value there comes from whichever rank holds that voxel).
+And the lens defaults and a lens' ProbeResult are those of serial pvbatch on every rank of
+mpiexec -n 2 pvbatch and of mpiexec -n 2 pvbatch --symmetric (where ParaView applies no domain
+defaults and every rank reads ProbeResult).
 Open MPI runs as root and on more ranks than cores here (2-core CI): the environment says so.
 """
 
@@ -175,7 +178,29 @@ for name, properties in cases.cases():
         check(ok, "%s, %d ranks: pieces cover the output once, sharing at most one plane "
               "(%d points written for %d)" % (name, k, total, serial.GetNumberOfPoints()))
 
-# The defaults every rank sees, plain and --symmetric.
+
+
+def probes(path):
+    """{(case, probe): ProbeResult line} of a probes-RANK.txt."""
+    with open(path) as handle:
+        return dict(line.rstrip("\n").split(": ", 1) for line in handle)
+
+
+serial_probes = probes(os.path.join(serial_dir, "probes-0.txt"))
+on_slice = [r for r in serial_probes.values() if r.startswith("[1.0,")]
+check(len(serial_probes) == len(cases.cases()) * len(cases.PROBES) and
+      len(on_slice) > 0.7 * len(serial_probes) and all("nan" not in r for r in on_slice),
+      "serial: %d probes, %d on the slice, each with a value"
+      % (len(serial_probes), len(on_slice)))
+for k in ranks:
+    got = probes(os.path.join(workdir, "n%d" % k, "probes-0.txt"))
+    wrong = [key for key in serial_probes if got.get(key) != serial_probes[key]]
+    check(len(got) == len(serial_probes) and not wrong,
+          "%d ranks: ProbeResult of all %d probes is the serial one%s"
+          % (k, len(serial_probes), "" if not wrong else " (%d differ, e.g. %s: %s vs serial %s)"
+             % (len(wrong), wrong[0], got.get(wrong[0]), serial_probes[wrong[0]])))
+
+# The defaults and probes every rank sees, plain and --symmetric.
 run(os.path.join(workdir, "defaults-n2"), 2, ["--defaults-only"])
 run(os.path.join(workdir, "defaults-symmetric"), 2, ["--symmetric", "--defaults-only"])
 expected = open(os.path.join(serial_dir, "defaults-0.txt")).read()
@@ -185,6 +210,12 @@ for d in ("defaults-n2", "defaults-symmetric"):
     check(len(files) == (1 if d == "defaults-n2" else 2) and all(s == expected for s in seen),
           "%s: the lens defaults of serial pvbatch on every rank (%s vs %r)"
           % (d, expected.strip(), [s.strip() for s in seen]))
+    files = sorted(glob.glob(os.path.join(workdir, d, "probes-*.txt")))
+    seen = [probes(f) for f in files]
+    same = [len(p) == len(cases.PROBES) and all(serial_probes.get(key) == r for key, r in p.items())
+            for p in seen]
+    check(len(files) == (1 if d == "defaults-n2" else 2) and all(same),
+          "%s: every rank's ProbeResult is the serial one (%s)" % (d, same))
 
 print("points written (sum over pieces) for the 2-rank XY slice cases: %s"
       % sorted({v for (n, k), v in written.items() if k == 2 and n.startswith("XY-Slice-")}))
