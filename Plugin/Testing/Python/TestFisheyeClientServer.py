@@ -10,7 +10,10 @@ With the plugin loaded on both sides, for the phantom's showcase pore (XZ slice)
   and read back here, has the builtin output's bytes in every array;
 - ProbeResult at the pore is the builtin one;
 - the lens widget's proxies (representation, widget, widget representation) are created on the
-  server without error.
+  server without error;
+- the server reports no error or warning while the client works with it (up to the client's
+  Disconnect(); ParaView's pvserver then reports the closed socket, "Broken pipe", and stays:
+  the test ends it); a bad Radius then gets its error once, from one rank, not once per rank.
 Open MPI runs as root and on more ranks than cores here: the environment says so.
 """
 
@@ -19,6 +22,7 @@ import shutil
 import socket
 import subprocess
 import sys
+import threading
 import time
 
 import numpy as np
@@ -96,11 +100,25 @@ def start_server(ranks):
     deadline = time.time() + 60
     for line in server.stdout:
         if "Accepting connection" in line:
+            # The rest of its output, kept for the checks once it has ended (and read, so that
+            # the server never blocks on a full pipe).
+            server.lines = []
+            server.reader = threading.Thread(target=lambda: server.lines.extend(server.stdout))
+            server.reader.start()
             return server, port
         if time.time() > deadline:
             break
     server.kill()
     raise RuntimeError("pvserver did not start: %s" % " ".join(command))
+
+
+def server_errors(server, what):
+    """Checks the server's output so far (read by its thread) for errors and warnings."""
+    time.sleep(0.5)  # what the last requests made it print
+    errors = [line.rstrip() for line in list(server.lines)
+              if "ERR|" in line or "WARN|" in line or "ERROR:" in line or "Warning:" in line]
+    ft.check(not errors, "%s: the server reported no error or warning%s"
+             % (what, "".join("\n  " + e for e in errors[:8])))
 
 
 def compare(reference, got, what):
@@ -123,16 +141,26 @@ ft.check(builtin["widget"], "builtin: the lens widget's proxies are created")
 simple.Disconnect()
 
 for ranks in (1, 2):
+    what = "pvserver" if ranks == 1 else "mpiexec -n %d pvserver" % ranks
     server, port = start_server(ranks)
     try:
         simple.Connect("localhost", port)
         simple.LoadPlugin(plugin_path, remote=True, ns=vars(simple))
         simple.LoadPlugin(plugin_path, remote=False, ns=vars(simple))
-        compare(builtin, lens_session("cs%d" % ranks),
-                "pvserver" if ranks == 1 else "mpiexec -n %d pvserver" % ranks)
+        compare(builtin, lens_session("cs%d" % ranks), what)
+        server_errors(server, what)
+        seen = len(server.lines)
+        bad = simple.FisheyeSliceFilter(Input=simple.MetaFileSeriesReader(FileNames=[phantom.path]))
+        bad.Radius = -1.0
+        bad.UpdatePipeline()
+        time.sleep(0.5)
+        reported = [line for line in list(server.lines)[seen:] if "Radius (-1) must be" in line]
+        ft.check(len(reported) == 1, "%s: a bad Radius is reported once (%d times)"
+                 % (what, len(reported)))
         simple.Disconnect()
     finally:
         server.kill()
         server.wait()
+        server.reader.join()
 
 ft.finish()
