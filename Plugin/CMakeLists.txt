@@ -42,6 +42,8 @@ paraview_add_plugin(FisheyeLens
     pqFisheyeLensPropertyWidget.h
     pqFisheyeLensReaction.cxx
     pqFisheyeLensReaction.h
+    pqFisheyeLensReadout.cxx
+    pqFisheyeLensReadout.h
     ${_fisheye_widget_sources}
     ${_fisheye_toolbar_sources}
     ${_fisheye_menu_sources})

@@ -4,6 +4,7 @@
 #include "pqApplicationCore.h"
 #include "pqComboBoxDomain.h"
 #include "pqCoreUtilities.h"
+#include "pqFisheyeLensReadout.h"
 #include "pqProxy.h"
 #include "pqServerManagerModel.h"
 #include "pqSignalAdaptors.h"
@@ -16,7 +17,6 @@
 #include "vtkFisheyeSliceFilter.h"
 #include "vtkFisheyeSliceFrame.h"
 #include "vtkPVDataInformation.h"
-#include "vtkRenderWindowInteractor.h"
 #include "vtkRenderer.h"
 #include "vtkSMFisheyeSliceFilterProxy.h"
 #include "vtkSMIntVectorProperty.h"
@@ -34,7 +34,6 @@
 #include <QCoreApplication>
 #include <QKeyEvent>
 #include <QLabel>
-#include <QTimer>
 #include <QtDebug>
 
 #include <algorithm>
@@ -146,30 +145,20 @@ pqFisheyeLensPropertyWidget::pqFisheyeLensPropertyWidget(
     ui.magnification->hide();
   }
   this->Hint = ui.hint;
-  this->ReadoutSource = ui.readoutSource;
-  this->ReadoutVoxel = ui.readoutVoxel;
-  this->ReadoutValue = ui.readoutValue;
-  this->ReadoutMagnification = ui.readoutMagnification;
-  if (!smproxy->GetProperty("ProbeResult"))
+  if (smproxy->GetProperty("ProbeResult"))
+  {
+    this->Readout = new pqFisheyeLensReadout(
+      smproxy, { ui.readoutSource, ui.readoutVoxel, ui.readoutValue, ui.readoutMagnification },
+      [this](const int display[2], double point[3])
+      { return this->cursorOutputPoint(display, point); },
+      this);
+    // Every update of the filter may change what the pixel under the cursor shows.
+    pqCoreUtilities::connect(smproxy, vtkCommand::UpdateDataEvent, this->Readout, SLOT(refresh()));
+  }
+  else
   {
     ui.readout->hide();
   }
-  // The read-out's throttle: a probe at once, then at most one per interval (the last position).
-  this->ReadoutTimer = new QTimer(this);
-  this->ReadoutTimer->setSingleShot(true);
-  this->ReadoutTimer->setInterval(ReadoutInterval());
-  QObject::connect(this->ReadoutTimer, &QTimer::timeout, this,
-    [this]()
-    {
-      if (this->ReadoutPending)
-      {
-        this->ReadoutPending = false;
-        this->updateReadout();
-        this->ReadoutTimer->start();
-      }
-    });
-  // Every update of the filter may change what the pixel under the cursor shows.
-  pqCoreUtilities::connect(smproxy, vtkCommand::UpdateDataEvent, this, SLOT(updateReadout()));
   this->profileChanged();
 
   if (vtkSMProperty* enabled = smgroup->GetProperty("LensEnabled"))
@@ -259,7 +248,10 @@ pqFisheyeLensPropertyWidget::~pqFisheyeLensPropertyWidget()
   {
     this->KeyWidget->removeEventFilter(this);
   }
-  this->observeInteractor(nullptr);
+  if (this->Readout)
+  {
+    this->Readout->setInteractor(nullptr);
+  }
 }
 
 //-----------------------------------------------------------------------------
@@ -592,7 +584,10 @@ void pqFisheyeLensPropertyWidget::setView(pqView* pview)
   this->Superclass::setView(pview);
   vtkSMRenderViewProxy* renderView =
     vtkSMRenderViewProxy::SafeDownCast(this->view() ? this->view()->getViewProxy() : nullptr);
-  this->observeInteractor(renderView ? renderView->GetInteractor() : nullptr);
+  if (this->Readout)
+  {
+    this->Readout->setInteractor(renderView ? renderView->GetInteractor() : nullptr);
+  }
   QWidget* keyWidget = this->view() ? this->view()->widget() : nullptr;
   if (keyWidget != this->KeyWidget)
   {
@@ -942,60 +937,6 @@ void pqFisheyeLensPropertyWidget::profileChanged()
 }
 
 //-----------------------------------------------------------------------------
-void pqFisheyeLensPropertyWidget::observeInteractor(vtkRenderWindowInteractor* interactor)
-{
-  if (interactor == this->ReadoutInteractor && (interactor || this->ReadoutObservers.empty()))
-  {
-    return;
-  }
-  if (this->ReadoutInteractor)
-  {
-    for (unsigned long observer : this->ReadoutObservers)
-    {
-      this->ReadoutInteractor->RemoveObserver(observer);
-    }
-  }
-  this->ReadoutObservers.clear();
-  this->ReadoutInteractor = interactor;
-  if (interactor)
-  {
-    // Above the widgets' priority: a drag that the lens widget takes still moves the read-out.
-    for (unsigned long event : { vtkCommand::MouseMoveEvent, vtkCommand::LeaveEvent })
-    {
-      this->ReadoutObservers.push_back(interactor->AddObserver(
-        event, this, &pqFisheyeLensPropertyWidget::onViewMouseEvent, 10.0f));
-    }
-  }
-  this->CursorOnSlice = false;
-  this->showReadout(nullptr);
-}
-
-//-----------------------------------------------------------------------------
-void pqFisheyeLensPropertyWidget::onViewMouseEvent(
-  vtkObject* vtkNotUsed(caller), unsigned long event, void* vtkNotUsed(callData))
-{
-  const bool wasOnSlice = this->CursorOnSlice;
-  this->CursorOnSlice = event == vtkCommand::MouseMoveEvent && this->ReadoutInteractor &&
-    this->cursorOutputPoint(this->ReadoutInteractor->GetEventPosition(), this->CursorPoint);
-  if (!this->CursorOnSlice)
-  {
-    this->ReadoutPending = false;
-    if (wasOnSlice)
-    {
-      this->showReadout(nullptr);
-    }
-    return;
-  }
-  if (this->ReadoutTimer->isActive())
-  {
-    this->ReadoutPending = true;
-    return;
-  }
-  this->updateReadout();
-  this->ReadoutTimer->start();
-}
-
-//-----------------------------------------------------------------------------
 bool pqFisheyeLensPropertyWidget::cursorOutputPoint(const int display[2], double point[3])
 {
   vtkSMNewWidgetRepresentationProxy* wdgProxy = this->widgetProxy();
@@ -1032,51 +973,4 @@ bool pqFisheyeLensPropertyWidget::cursorOutputPoint(const int display[2], double
   }
   point[n] = rep->GetSlicePosition();
   return true;
-}
-
-//-----------------------------------------------------------------------------
-void pqFisheyeLensPropertyWidget::updateReadout()
-{
-  auto* filter = vtkSMFisheyeSliceFilterProxy::SafeDownCast(this->proxy());
-  double result[vtkFisheyeSliceFilter::ProbeResultSize];
-  // Gathered from every rank, with no property: no undo step, trace line, state entry or
-  // pending Apply.
-  if (!this->CursorOnSlice || !filter || !filter->GetSession() ||
-    !filter->Probe(this->CursorPoint, result))
-  {
-    this->showReadout(nullptr);
-    return;
-  }
-  this->showReadout(result);
-}
-
-//-----------------------------------------------------------------------------
-void pqFisheyeLensPropertyWidget::showReadout(const double* result)
-{
-  if (!this->ReadoutSource)
-  {
-    return;
-  }
-  const QString none = QString::fromUtf8("\u2014");
-  auto number = [&](double value)
-  { return std::isfinite(value) ? QString::number(value, 'g', 7) : none; };
-  if (!result)
-  {
-    for (QLabel* label :
-      { this->ReadoutSource, this->ReadoutVoxel, this->ReadoutValue, this->ReadoutMagnification })
-    {
-      label->setText(none);
-    }
-    return;
-  }
-  this->ReadoutSource->setText(
-    QString("%1, %2, %3").arg(number(result[1]), number(result[2]), number(result[3])));
-  this->ReadoutVoxel->setText(
-    QString("%1, %2, %3").arg(number(result[4]), number(result[5]), number(result[6])));
-  this->ReadoutValue->setText(number(result[7]));
-  const double areal = result[8];
-  this->ReadoutMagnification->setText(std::isfinite(areal) && areal > 0.0
-      ? tr("%1 (area), %2 (linear)")
-          .arg(QString::number(areal, 'f', 3), QString::number(std::sqrt(areal), 'f', 3))
-      : none);
 }

@@ -13,20 +13,12 @@
  * choosing Linear or Gaussian moves an Inner Radius outside [1, R - 1] px into it, in the same
  * undo step (their flat top must lie inside the lens).
  *
- * Read-out under the cursor: while the lens widget is shown and the mouse pointer is over the
- * lens' slice in the view, the "Under the cursor" box shows where the pixel under the pointer
- * really comes from: the filter's probe (vtkSMFisheyeSliceFilterProxy::Probe(), what
- * ProbeResult reports) for the output point nearest to the pointer's world position on the
- * slice plane: the true source position, the nearest
- * input voxel, the input's value there and the local magnification (areal and linear). The
- * pointer's position is taken from the view's interactor on the client (mouse moves, also
- * during drags), intersected with the slice plane by the lens representation, and probed at
- * most every ReadoutInterval() ms (the last position always); the probe point goes to the
- * server as the parameter of an information request gathered from every rank (the value comes
- * from the rank whose piece holds the voxel), so it neither modifies the filter proxy nor enters
- * undo, trace or state, and works in builtin, client-server and MPI server sessions alike.
- * After every update of the filter (a lens change) the last position is probed again. Off the
- * slice, outside the view or with the widget hidden the box shows "—".
+ * Read-out under the cursor (pqFisheyeLensReadout): while the lens widget is shown and the
+ * mouse pointer is over the lens' slice in the view, the "Under the cursor" box shows where the
+ * pixel under the pointer really comes from: the true source position, the nearest input
+ * voxel, the input's value there and the local magnification. The panel tells it which output
+ * point is under the pointer (the one nearest to the pointer's world position on the slice
+ * plane, from the lens representation) and to probe again after every update of the filter.
  *
  * The widget follows the filter's slice: its SliceOrientation is the filter's, its
  * SlicePosition origin[n] + SliceIndex * spacing[n] along the slice normal n, and its image
@@ -74,9 +66,8 @@
 
 class QCheckBox;
 class QLabel;
-class QTimer;
+class pqFisheyeLensReadout;
 class vtkObject;
-class vtkRenderWindowInteractor;
 class vtkSMProperty;
 
 class pqFisheyeLensPropertyWidget : public pqInteractivePropertyWidget
@@ -93,11 +84,6 @@ public:
    * Annotation on the filter proxy asking a new panel widget for follow-cursor mode.
    */
   static const char* FollowCursorAnnotation() { return "FisheyeLens.FollowCursor"; }
-
-  /**
-   * Shortest time between two probes of the read-out under the cursor, in ms (50: 20 Hz).
-   */
-  static int ReadoutInterval() { return 50; }
 
 public Q_SLOTS:
   /**
@@ -171,11 +157,6 @@ protected Q_SLOTS:
    */
   void profileChanged();
 
-  /**
-   * Probe the filter at the last cursor position on the slice and show the result (or "—").
-   */
-  void updateReadout();
-
 protected:
   /**
    * Takes the lens keys from ParaView's + / - shortcuts in the view (ShortcutOverride).
@@ -222,14 +203,9 @@ private:
   // End follow-cursor mode in the widget, which ends a followed stroke (EndInteractionEvent).
   void endFollowing();
 
-  // Observe the view's interactor for the read-out (mouse moves, leaving the view).
-  void observeInteractor(vtkRenderWindowInteractor* interactor);
-  // A mouse move or a leave of the view: remember where the cursor is on the slice, if it is.
-  void onViewMouseEvent(vtkObject* caller, unsigned long event, void* callData);
-  // The output point (world) nearest to the cursor's point on the slice; false off the slice.
+  // The output point (world) nearest to the cursor's point on the slice; false off the slice,
+  // outside the view or while the lens is not shown on the output's slice (the read-out's).
   bool cursorOutputPoint(const int display[2], double point[3]);
-  // Show a probe result (9 values, vtkFisheyeSliceFilter::GetProbeResult) or "—" (nullptr).
-  void showReadout(const double* result);
 
   QCheckBox* ShowLens = nullptr;
   // The Slice Orientation the lens values in the panel belong to.
@@ -254,18 +230,8 @@ private:
   // The applied or pending Profile the panel last saw (-1: none yet).
   int ShownProfile = -1;
 
-  // The read-out: its labels, the observed interactor, the throttle and the cursor's output
-  // point on the slice (valid when CursorOnSlice).
-  QLabel* ReadoutSource = nullptr;
-  QLabel* ReadoutVoxel = nullptr;
-  QLabel* ReadoutValue = nullptr;
-  QLabel* ReadoutMagnification = nullptr;
-  vtkWeakPointer<vtkRenderWindowInteractor> ReadoutInteractor;
-  std::vector<unsigned long> ReadoutObservers;
-  QTimer* ReadoutTimer = nullptr;
-  bool CursorOnSlice = false;
-  bool ReadoutPending = false;
-  double CursorPoint[3] = { 0.0, 0.0, 0.0 };
+  // The read-out under the cursor (nullptr when the filter has no ProbeResult).
+  pqFisheyeLensReadout* Readout = nullptr;
 };
 
 #endif
