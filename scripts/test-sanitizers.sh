@@ -19,8 +19,8 @@
 # go to the process' stderr (GCC's libubsan ignores log_path when libasan is loaded: its
 # __sanitizer_set_report_path call binds to libasan's); a UBSan finding stops the process, and the
 # tests' output (Testing/Temporary/LastTest.log) and the logs the tests write (the GUI tests'
-# paraview.log) are searched for them afterwards (where a test drops a process' output, as
-# Plugin.ClientServer.Python does with its pvserver's once it runs, only the failure shows).
+# paraview.log) are searched for them afterwards (Plugin.ClientServer.Python checks its pvserver's
+# output itself, UBSan's "runtime error:" included, up to the client's Disconnect()).
 # The reports are printed after ctest's output.
 # Exit status: ctest's; 1 if ctest passed but a process left a report. ctest's summary line is the
 # last line printed.

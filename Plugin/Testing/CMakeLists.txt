@@ -265,9 +265,11 @@ endforeach ()
 #   Plugin.MPI.Pieces               mpiexec -n 2 and -n 3 pvbatch: every orientation x output mode
 #                                   x profile, lens across piece boundaries and inside one piece:
 #                                   the serial bytes, pieces sharing at most their boundary plane;
-#                                   the defaults with mpiexec pvbatch and pvbatch --symmetric
+#                                   the serial ProbeResult in every piece; the defaults and a
+#                                   probe with mpiexec pvbatch and pvbatch --symmetric
 #   Plugin.ClientServer.Python      pvpython connected to pvserver and to mpiexec -n 2 pvserver:
-#                                   defaults, outputs (bytes), ProbeResult, widget proxies
+#                                   defaults, outputs (bytes), ProbeResult, widget proxies, the
+#                                   server's output free of errors, a bad Radius reported once
 find_package(MPI COMPONENTS C)
 set(_fisheye_mpiexec "${MPIEXEC_EXECUTABLE}")
 if (NOT _fisheye_mpiexec)

@@ -116,7 +116,8 @@ def server_errors(server, what):
     """Checks the server's output so far (read by its thread) for errors and warnings."""
     time.sleep(0.5)  # what the last requests made it print
     errors = [line.rstrip() for line in list(server.lines)
-              if "ERR|" in line or "WARN|" in line or "ERROR:" in line or "Warning:" in line]
+              if any(mark in line for mark in ("ERR|", "WARN|", "ERROR:", "Warning:",
+                                               "runtime error:"))]  # the last: UBSan's
     ft.check(not errors, "%s: the server reported no error or warning%s"
              % (what, "".join("\n  " + e for e in errors[:8])))
 
