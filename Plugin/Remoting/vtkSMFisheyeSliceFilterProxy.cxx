@@ -9,6 +9,7 @@
 #include "vtkProcessModule.h"
 #include "vtkSMProperty.h"
 #include "vtkSMPropertyHelper.h"
+#include "vtkSMSession.h"
 #include "vtkSMSessionProxyManager.h"
 
 #include <algorithm>
@@ -260,11 +261,14 @@ void vtkSMFisheyeSliceFilterProxy::UpdatePropertyInformationInternal(vtkSMProper
   const bool wasUpdating = this->InPropertyInformationUpdate;
   this->InPropertyInformationUpdate = true;
   this->Superclass::UpdatePropertyInformationInternal(prop);
-  // ProbeResult from every rank (the root's own probe, pulled above, has the value only where
-  // the root's piece holds the voxel).
+  // ProbeResult from every rank of a distributed data server (the root's own probe, pulled
+  // above, has the value only where the root's piece holds the voxel; with one process it is
+  // the whole answer, and no second round trip is made).
   vtkSMProperty* probeResult = this->GetProperty("ProbeResult");
   vtkSMProperty* probePoint = this->GetProperty("ProbePoint");
+  vtkSMSession* session = this->GetSession();
   if (probeResult && probePoint && (!prop || prop == probeResult) && this->ObjectsCreated &&
+    session && session->GetNumberOfProcesses(vtkPVSession::DATA_SERVER) > 1 &&
     vtkSMPropertyHelper(probePoint).GetNumberOfElements() == 3 &&
     vtkSMPropertyHelper(probeResult).GetNumberOfElements() == 9)
   {

@@ -37,7 +37,8 @@
  * The ProbeResult information property is gathered from every rank of the data server
  * (vtkPVFisheyeProbeInformation at ProbePoint), not only read on the root as ParaView reads
  * information properties: on a distributed server the input value under the probe lives on
- * the rank whose piece holds it.
+ * the rank whose piece holds it (with one data-server process the root's answer is the whole
+ * answer, and only that is read).
  */
 
 #ifndef vtkSMFisheyeSliceFilterProxy_h
