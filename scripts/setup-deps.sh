@@ -34,7 +34,11 @@ case "$codename" in
   trixie)
     # ParaView 5.13 with Qt 6: Qt6 Core, Gui, Widgets, Network, OpenGL, OpenGLWidgets (base),
     # Svg, Help (tools), Core5Compat; and Gmsh. PyQt6 for the GUI tests (the same libQt6).
-    packages+=(qt6-base-dev qt6-svg-dev qt6-tools-dev qt6-5compat-dev libgmsh-dev python3-pyqt6)
+    # qt6-svg-plugins: ParaView 5.13's icons are SVG and Qt 6 reads them only with this plugin
+    # package, which trixie's paraview does not depend on (it depends on libqt6svg6 alone): without
+    # it every toolbar shows text instead of icons ("QPixmap::scaled: Pixmap is a null pixmap").
+    packages+=(qt6-base-dev qt6-svg-dev qt6-tools-dev qt6-5compat-dev libgmsh-dev python3-pyqt6
+      qt6-svg-plugins)
     ;;
   *)
     echo "setup-deps: Debian release '${codename:-unknown}' is not one this script knows" \
