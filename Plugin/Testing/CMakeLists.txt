@@ -161,6 +161,9 @@ set(_fisheye_gui_tests
 # - pv.FisheyeLensOrthographicSliceView: 5.13's top pane maps the same pixels to world points
 #   less than a pixel away (already where the lens follows the cursor, before the drag), so the
 #   drag's centre differs in its digits; the view's picture is the same (5.11 baseline, error 0).
+#   The values are those of 5.13 with its SVG icons shown (qt6-svg-plugins, scripts/setup-deps.sh):
+#   without them the text toolbars are taller, the pane shorter, and Z came out 958.74 (-2.67,
+#   a quarter of a voxel, under a pixel of that pane).
 # (The texts hold "&#10;": their semicolons rule out CMake lists, hence one call per edit.)
 function (fisheye_edit_gui_script test from to)
   set(_text "${_fisheye_${test}_text}")
@@ -188,7 +191,7 @@ if (ParaView_VERSION VERSION_GREATER_EQUAL 5.13)
   fisheye_edit_gui_script(FisheyeLensOrthographicSliceView
     [=[arguments="1211.038562345252"]=] [=[arguments="1202.4100108666803"]=])
   fisheye_edit_gui_script(FisheyeLensOrthographicSliceView
-    [=[arguments="954.3881286527574"]=] [=[arguments="958.7417346280967"]=])
+    [=[arguments="954.3881286527574"]=] [=[arguments="956.0739844614747"]=])
 endif ()
 set(_fisheye_gui_scripts)
 foreach (_fisheye_gui_test IN LISTS _fisheye_gui_tests)
