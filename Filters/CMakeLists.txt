@@ -20,7 +20,7 @@ vtk_module_add_module(FisheyeLens::Filters
   NOWRAP_CLASSES ${nowrap_classes}
   SOURCES vtkFisheyeThinPlateSplineKernel.cxx
   HEADERS vtkFisheyeLensConstants.h
-  PRIVATE_HEADERS vtkFisheyeThinPlateSplineKernel.h)
+  PRIVATE_HEADERS vtkFisheyeMinMaxPrivate.h vtkFisheyeThinPlateSplineKernel.h)
 
 # The spline's kernel loop: -ffast-math lets GCC vectorise its logarithm (libmvec, in libm).
 if (CMAKE_CXX_COMPILER_ID STREQUAL "GNU")

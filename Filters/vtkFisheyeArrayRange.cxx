@@ -1,6 +1,7 @@
 #include "vtkFisheyeArrayRange.h"
 
 #include "vtkDataArray.h"
+#include "vtkFisheyeMinMaxPrivate.h"
 #include "vtkFisheyeParallel.h"
 #include "vtkFisheyeSimd.h"
 #include "vtkInformation.h"
@@ -24,19 +25,9 @@
 
 namespace
 {
-// VTK's comparisons (vtkMathUtilities::UpdateRange, vtkDataArrayPrivate's detail::min/max):
-// a NaN value never replaces an extreme.
-template <typename T>
-inline T Lower(T extreme, T value)
-{
-  return value < extreme ? value : extreme;
-}
-
-template <typename T>
-inline T Higher(T extreme, T value)
-{
-  return value > extreme ? value : extreme;
-}
+// VTK's comparisons: a NaN value never replaces an extreme (vtkFisheyeMinMaxPrivate.h).
+using vtkFisheyeMinMax::Higher;
+using vtkFisheyeMinMax::Lower;
 
 template <typename T>
 inline bool IsInfinite(T value)
@@ -117,43 +108,7 @@ void SingleComponentBaseline(const T* p, vtkIdType count, vtkIdType stride, T ou
 }
 
 #if FISHEYE_RANGE_X86_SIMD
-// AVX2 minimum and maximum of 4 doubles or 8 floats (the operand order of Lower / Higher: a NaN
-// value never replaces an extreme, and of equal values, zeros of either sign, the extreme stays).
-__attribute__((target("avx2"))) inline __m256 Min(__m256 value, __m256 extreme)
-{
-  return _mm256_min_ps(value, extreme);
-}
-__attribute__((target("avx2"))) inline __m256 Max(__m256 value, __m256 extreme)
-{
-  return _mm256_max_ps(value, extreme);
-}
-__attribute__((target("avx2"))) inline __m256d Min(__m256d value, __m256d extreme)
-{
-  return _mm256_min_pd(value, extreme);
-}
-__attribute__((target("avx2"))) inline __m256d Max(__m256d value, __m256d extreme)
-{
-  return _mm256_max_pd(value, extreme);
-}
-
-template <typename T>
-struct Vector256;
-template <>
-struct Vector256<float>
-{
-  using Type = __m256;
-  __attribute__((target("avx2"))) static Type Set1(float v) { return _mm256_set1_ps(v); }
-  __attribute__((target("avx2"))) static Type Load(const float* p) { return _mm256_loadu_ps(p); }
-  __attribute__((target("avx2"))) static void Store(float* p, Type v) { _mm256_storeu_ps(p, v); }
-};
-template <>
-struct Vector256<double>
-{
-  using Type = __m256d;
-  __attribute__((target("avx2"))) static Type Set1(double v) { return _mm256_set1_pd(v); }
-  __attribute__((target("avx2"))) static Type Load(const double* p) { return _mm256_loadu_pd(p); }
-  __attribute__((target("avx2"))) static void Store(double* p, Type v) { _mm256_storeu_pd(p, v); }
-};
+using vtkFisheyeMinMax::Vector256;
 
 // SingleComponent for contiguous float or double values at the price of one minimum and one
 // maximum per value: the finite extremes differ from the extremes only when the values hold an
@@ -176,10 +131,10 @@ __attribute__((target("avx2"))) void FloatingAVX2(const T* p, vtkIdType count, T
   {
     const typename V::Type v0 = V::Load(p + i);
     const typename V::Type v1 = V::Load(p + i + width);
-    lo0 = Min(v0, lo0);
-    lo1 = Min(v1, lo1);
-    hi0 = Max(v0, hi0);
-    hi1 = Max(v1, hi1);
+    lo0 = V::Min(v0, lo0);
+    lo1 = V::Min(v1, lo1);
+    hi0 = V::Max(v0, hi0);
+    hi1 = V::Max(v1, hi1);
   }
   T lo[lanes], hi[lanes];
   V::Store(lo, lo0);

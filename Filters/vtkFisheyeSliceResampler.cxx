@@ -2,6 +2,7 @@
 
 #include "vtkDataArray.h"
 #include "vtkFisheyeArrayRange.h"
+#include "vtkFisheyeMinMaxPrivate.h"
 #include "vtkFisheyeSimd.h"
 #include "vtkTypeTraits.h"
 
@@ -562,88 +563,27 @@ void CopyColumns(const vtkFisheyeSliceResampler& r, int row, int first, int last
 // a zero extreme; and the finite extremes equal them unless an extreme is infinite. A floating
 // row whose extremes are zero or infinite is therefore added with vtkFisheyeArrayRange's own
 // pass (AddTuples()); any other row with the extremes found here (AddExtremes()): the same bits.
-template <typename T>
-struct MinMax256;
-
-template <>
-struct MinMax256<float>
-{
-  using V = __m256;
-  __attribute__((target("avx2"))) static V Set1(float v) { return _mm256_set1_ps(v); }
-  __attribute__((target("avx2"))) static V Load(const float* p) { return _mm256_loadu_ps(p); }
-  __attribute__((target("avx2"))) static void Store(float* p, V v) { _mm256_storeu_ps(p, v); }
-  __attribute__((target("avx2"))) static V Min(V v, V e) { return _mm256_min_ps(v, e); }
-  __attribute__((target("avx2"))) static V Max(V v, V e) { return _mm256_max_ps(v, e); }
-};
-
-template <>
-struct MinMax256<double>
-{
-  using V = __m256d;
-  __attribute__((target("avx2"))) static V Set1(double v) { return _mm256_set1_pd(v); }
-  __attribute__((target("avx2"))) static V Load(const double* p) { return _mm256_loadu_pd(p); }
-  __attribute__((target("avx2"))) static void Store(double* p, V v) { _mm256_storeu_pd(p, v); }
-  __attribute__((target("avx2"))) static V Min(V v, V e) { return _mm256_min_pd(v, e); }
-  __attribute__((target("avx2"))) static V Max(V v, V e) { return _mm256_max_pd(v, e); }
-};
-
-// The integer types AVX2 has minimum and maximum instructions for.
-#define FISHEYE_MINMAX256_INT(T, set1, suffix)                                                  \
-  template <>                                                                                  \
-  struct MinMax256<T>                                                                          \
-  {                                                                                            \
-    using V = __m256i;                                                                         \
-    __attribute__((target("avx2"))) static V Set1(T v) { return set1(v); }                     \
-    __attribute__((target("avx2"))) static V Load(const T* p)                                  \
-    {                                                                                          \
-      return _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p));                          \
-    }                                                                                          \
-    __attribute__((target("avx2"))) static void Store(T* p, V v)                               \
-    {                                                                                          \
-      _mm256_storeu_si256(reinterpret_cast<__m256i*>(p), v);                                   \
-    }                                                                                          \
-    __attribute__((target("avx2"))) static V Min(V v, V e) { return _mm256_min_##suffix(v, e); } \
-    __attribute__((target("avx2"))) static V Max(V v, V e) { return _mm256_max_##suffix(v, e); } \
-  }
-FISHEYE_MINMAX256_INT(signed char, _mm256_set1_epi8, epi8);
-FISHEYE_MINMAX256_INT(char, _mm256_set1_epi8, epi8); // VTK_CHAR: signed on x86-64
-FISHEYE_MINMAX256_INT(unsigned char, _mm256_set1_epi8, epu8);
-FISHEYE_MINMAX256_INT(short, _mm256_set1_epi16, epi16);
-FISHEYE_MINMAX256_INT(unsigned short, _mm256_set1_epi16, epu16);
-FISHEYE_MINMAX256_INT(int, _mm256_set1_epi32, epi32);
-FISHEYE_MINMAX256_INT(unsigned int, _mm256_set1_epi32, epu32);
-#undef FISHEYE_MINMAX256_INT
-
-template <typename T>
-inline T LowerValue(T extreme, T value)
-{
-  return value < extreme ? value : extreme;
-}
-
-template <typename T>
-inline T HigherValue(T extreme, T value)
-{
-  return value > extreme ? value : extreme;
-}
+using vtkFisheyeMinMax::Higher;
+using vtkFisheyeMinMax::Lower;
+using vtkFisheyeMinMax::Vector256;
 
 // Extremes of in[0, n) folded into lo and hi; with Copy, in[0, n) copied to out as well.
 template <typename T, bool Copy>
-__attribute__((target("avx2"))) inline void GatherExtremes(
-  const T* in, T* out, int n, T& lo, T& hi)
+__attribute__((target("avx2"))) inline void GatherExtremes(const T* in, T* out, int n, T& lo, T& hi)
 {
-  using M = MinMax256<T>;
+  using M = Vector256<T>;
   constexpr int width = static_cast<int>(32 / sizeof(T));
   int k = 0;
   if (n >= width)
   {
-    typename M::V lo0 = M::Set1(lo), lo1 = lo0, lo2 = lo0, lo3 = lo0;
-    typename M::V hi0 = M::Set1(hi), hi1 = hi0, hi2 = hi0, hi3 = hi0;
+    typename M::Type lo0 = M::Set1(lo), lo1 = lo0, lo2 = lo0, lo3 = lo0;
+    typename M::Type hi0 = M::Set1(hi), hi1 = hi0, hi2 = hi0, hi3 = hi0;
     for (; k + 4 * width <= n; k += 4 * width)
     {
-      const typename M::V v0 = M::Load(in + k);
-      const typename M::V v1 = M::Load(in + k + width);
-      const typename M::V v2 = M::Load(in + k + 2 * width);
-      const typename M::V v3 = M::Load(in + k + 3 * width);
+      const typename M::Type v0 = M::Load(in + k);
+      const typename M::Type v1 = M::Load(in + k + width);
+      const typename M::Type v2 = M::Load(in + k + 2 * width);
+      const typename M::Type v3 = M::Load(in + k + 3 * width);
       if (Copy)
       {
         M::Store(out + k, v0);
@@ -662,7 +602,7 @@ __attribute__((target("avx2"))) inline void GatherExtremes(
     }
     for (; k + width <= n; k += width)
     {
-      const typename M::V v0 = M::Load(in + k);
+      const typename M::Type v0 = M::Load(in + k);
       if (Copy)
       {
         M::Store(out + k, v0);
@@ -677,8 +617,8 @@ __attribute__((target("avx2"))) inline void GatherExtremes(
     M::Store(h, hi0);
     for (int i = 0; i < width; ++i)
     {
-      lo = LowerValue(lo, l[i]);
-      hi = HigherValue(hi, h[i]);
+      lo = Lower(lo, l[i]);
+      hi = Higher(hi, h[i]);
     }
   }
   if (Copy && k < n)
@@ -687,8 +627,8 @@ __attribute__((target("avx2"))) inline void GatherExtremes(
   }
   for (; k < n; ++k)
   {
-    lo = LowerValue(lo, in[k]);
-    hi = HigherValue(hi, in[k]);
+    lo = Lower(lo, in[k]);
+    hi = Higher(hi, in[k]);
   }
 }
 
@@ -810,11 +750,11 @@ bool vtkFisheyeSliceResampler::Prepare(vtkDataArray* input, const Slice& inputSl
     this->OutPointer = output->GetVoidPointer(0);
     switch (input->GetDataType())
     {
-      vtkTemplateMacro(this->Typed = TypedRowFunction<VTK_TT>(
-                         interpolation, this->Components, inputSlice, outputSlice);
-                       this->TypedCopy = &CopyColumns<VTK_TT>;
-                       this->TypedWrite = FusedWriteFunction<VTK_TT>(
-                         this->Components, inputSlice, outputSlice));
+      vtkTemplateMacro(
+        this->Typed =
+          TypedRowFunction<VTK_TT>(interpolation, this->Components, inputSlice, outputSlice);
+        this->TypedCopy = &CopyColumns<VTK_TT>;
+        this->TypedWrite = FusedWriteFunction<VTK_TT>(this->Components, inputSlice, outputSlice));
       default:
         break;
     }
